@@ -1,0 +1,958 @@
+"""The rules table: every relation, slot, operation, constraint and message.
+
+This module is the single source of truth of geotypes. The numpy runtime, the
+mypy plugin, the generated typed signatures (``stubs/``) and the README's tables
+all read it. It imports nothing beyond the standard library so that the mypy
+plugin can load it on every run at no cost.
+
+The rows follow ``shared/design/semantics.md`` (De Laet et al., "Geometric
+Relations between Rigid Bodies: Semantics for Standardization", IEEE RAM 2013).
+Rows are written in the contract's own notation, e.g.
+``"position.ref_point = self.point"`` reads "the reference point of the
+argument must equal the point of the subject"; the left side is the *given*
+name, the right side the *expected* one.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from typing import Final
+
+__all__ = [
+    "CODES",
+    "Code",
+    "Constraint",
+    "OPERATIONS",
+    "Operation",
+    "Param",
+    "RELATIONS",
+    "Relation",
+    "Result",
+    "SLOT_LABELS",
+    "Slot",
+    "TABLE_HASH",
+    "format_kind_error",
+    "format_name_error",
+    "format_violation",
+    "operations_of",
+]
+
+# --------------------------------------------------------------------------
+# Slots: the named primitives a relation is made of.
+# --------------------------------------------------------------------------
+
+#: The paper's words for each slot, used in every message.
+SLOT_LABELS: Final[dict[str, str]] = {
+    "point": "point",
+    "orientation_frame": "orientation frame",
+    "body": "body",
+    "ref_point": "reference point",
+    "ref_orientation_frame": "reference orientation frame",
+    "ref_body": "reference body",
+    "coord_frame": "coordinate frame",
+}
+
+#: Which family (error code) a mismatch of a slot belongs to.
+_SLOT_FAMILY: Final[dict[str, str]] = {
+    "point": "geo-point",
+    "ref_point": "geo-point",
+    "orientation_frame": "geo-orientation-frame",
+    "ref_orientation_frame": "geo-orientation-frame",
+    "body": "geo-body",
+    "ref_body": "geo-body",
+    "coord_frame": "geo-coord-frame",
+}
+
+Slot = str
+
+
+@dataclass(frozen=True)
+class Code:
+    """An error code of the plugin: its name, what it reports, and its default."""
+
+    name: str
+    description: str
+    default_enabled: bool = True
+
+
+#: Every error code, one per family; `# type: ignore[geo-...]` silences one.
+CODES: Final[tuple[Code, ...]] = (
+    Code("geo-point", "a point or reference point does not match the one the operation requires"),
+    Code(
+        "geo-orientation-frame",
+        "an orientation frame or reference orientation frame does not match",
+    ),
+    Code("geo-body", "a body or reference body does not match"),
+    Code(
+        "geo-coord-frame",
+        "a relation is expressed in the wrong coordinate frame, or a pinned coordinate "
+        "frame differs from the reference orientation frame",
+    ),
+    Code("geo-kind", "an argument is a relation of the wrong kind (or not a relation)"),
+    Code("geo-name", "a name is not a valid name (an empty string)"),
+    Code(
+        "geo-unchecked",
+        "a name is not a literal (plain str, Any, a type variable): the constraint is "
+        "left to the runtime. Off by default",
+        default_enabled=False,
+    ),
+    Code("geo-plugin", "the plugin met something it could not analyse and skipped it"),
+)
+
+
+# --------------------------------------------------------------------------
+# Relations.
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Relation:
+    """A relation class: its slots in the paper's order and what its numbers are.
+
+    ``pinned`` names a slot pair that must be equal for every instance: the
+    coordinate frame of an orientation or pose is its reference orientation
+    frame (decision of the contract).
+    """
+
+    name: str
+    slots: tuple[Slot, ...]
+    coordinate: bool
+    summary: str
+    shape: tuple[int, ...] | None = None
+    numbers: str = ""
+    pinned: tuple[Slot, Slot] | None = None
+    coordinate_of: str | None = None  # the semantic relation of a Coord class
+    components: tuple[str, ...] = ()  # named 3-vector parts, for 6-vectors
+
+    @property
+    def pinned_constraint(self) -> Constraint | None:
+        """The construction-time constraint ``given = expected`` of ``pinned``."""
+        if self.pinned is None:
+            return None
+        given, expected = self.pinned
+        return Constraint(("self", given), ("self", expected))
+
+
+def _coord(
+    name: str,
+    slots: str,
+    summary: str,
+    shape: tuple[int, ...],
+    numbers: str,
+    pinned: tuple[Slot, Slot] | None = None,
+    components: tuple[str, ...] = (),
+) -> tuple[Relation, Relation]:
+    """A coordinate relation and its semantic relation (the same minus coord_frame)."""
+    slot_names = tuple(slots.split())
+    semantic = Relation(name, slot_names, coordinate=False, summary=summary)
+    coordinate = Relation(
+        name + "Coord",
+        (*slot_names, "coord_frame"),
+        coordinate=True,
+        summary=summary + ", in coordinate frame [coord_frame]",
+        shape=shape,
+        numbers=numbers,
+        pinned=pinned,
+        coordinate_of=name,
+        components=components,
+    )
+    return semantic, coordinate
+
+
+_RELATION_ROWS: Final = (
+    _coord(
+        "Position",
+        "point body ref_point ref_body",
+        "position of point|body w.r.t. ref_point|ref_body",
+        (3,),
+        "p = x_point - x_ref_point",
+    ),
+    _coord(
+        "Orientation",
+        "orientation_frame body ref_orientation_frame ref_body",
+        "orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body",
+        (3, 3),
+        "rotation matrix R (columns: the axes of the orientation frame in the reference one)",
+        pinned=("coord_frame", "ref_orientation_frame"),
+    ),
+    _coord(
+        "Pose",
+        "point orientation_frame body ref_point ref_orientation_frame ref_body",
+        "pose of (point,[orientation_frame])|body w.r.t. "
+        "(ref_point,[ref_orientation_frame])|ref_body",
+        (4, 4),
+        "homogeneous transform T = [R p; 0 1]",
+        pinned=("coord_frame", "ref_orientation_frame"),
+    ),
+    _coord(
+        "LinearVelocity",
+        "point body ref_body",
+        "linear velocity of point|body w.r.t. ref_body",
+        (3,),
+        "v",
+    ),
+    _coord(
+        "AngularVelocity",
+        "body ref_body",
+        "angular velocity of body w.r.t. ref_body",
+        (3,),
+        "w",
+    ),
+    _coord(
+        "Twist",
+        "point body ref_body",
+        "twist of body w.r.t. ref_body, velocity reference point point|body",
+        (6,),
+        "[v; w]",
+        components=("linear", "angular"),
+    ),
+    _coord("Force", "body ref_body", "force on body applied by ref_body", (3,), "f"),
+    _coord(
+        "Torque",
+        "point body ref_body",
+        "torque about point|body on body applied by ref_body",
+        (3,),
+        "t",
+    ),
+    _coord(
+        "Wrench",
+        "point body ref_body",
+        "wrench on body applied by ref_body, reference point point|body",
+        (6,),
+        "[f; t]",
+        components=("force", "torque"),
+    ),
+)
+
+#: Every relation class by name, semantic and coordinate.
+RELATIONS: Final[dict[str, Relation]] = {
+    relation.name: relation for pair in _RELATION_ROWS for relation in pair
+}
+
+
+# --------------------------------------------------------------------------
+# Operations.
+# --------------------------------------------------------------------------
+
+Ref = tuple[str, Slot]  # (operand, slot); the operand "self" is the subject
+
+
+@dataclass(frozen=True)
+class Constraint:
+    """An equality of two names: ``given`` must equal ``expected``."""
+
+    given: Ref
+    expected: Ref
+
+    @property
+    def family(self) -> str:
+        """The error code: coordinate frame if either side is one, else the slot's."""
+        slots = (self.given[1], self.expected[1])
+        if "coord_frame" in slots:
+            return "geo-coord-frame"
+        return _SLOT_FAMILY[self.expected[1]]
+
+
+@dataclass(frozen=True)
+class Param:
+    """A parameter of an operation: a relation class name, or ``"float"``."""
+
+    name: str
+    kind: str
+
+    @property
+    def is_relation(self) -> bool:
+        return self.kind in RELATIONS
+
+
+@dataclass(frozen=True)
+class Result:
+    """The result: a relation whose slots are taken from the operands, or a float."""
+
+    kind: str
+    slots: tuple[Ref, ...] = ()
+
+
+@dataclass(frozen=True)
+class Operation:
+    """A method (or class method) of a relation, with its constraints and result."""
+
+    owner: str
+    name: str
+    params: tuple[Param, ...]
+    constraints: tuple[Constraint, ...]
+    result: Result
+    kernel: str | None
+    doc: str
+    classmethod: bool = False
+
+    @property
+    def label(self) -> str:
+        """The name used in messages, e.g. ``PositionCoord.change_point``."""
+        return f"{self.owner}.{self.name}"
+
+    @property
+    def relation_params(self) -> tuple[Param, ...]:
+        return tuple(p for p in self.params if p.is_relation)
+
+    @property
+    def operands(self) -> tuple[str, ...]:
+        """The operands that carry names: the subject (unless a class method), then params."""
+        own = () if self.classmethod else ("self",)
+        return own + tuple(p.name for p in self.relation_params)
+
+    def operand_kind(self, operand: str) -> str:
+        if operand == "self":
+            return self.owner
+        for param in self.params:
+            if param.name == operand:
+                return param.kind
+        raise KeyError(operand)
+
+
+def _ref(text: str) -> Ref:
+    operand, _, slot = text.strip().partition(".")
+    if slot not in SLOT_LABELS:
+        raise ValueError(f"rules table: unknown slot in {text!r}")
+    return operand, slot
+
+
+def _parse_constraints(text: str) -> tuple[Constraint, ...]:
+    constraints = []
+    for clause in filter(None, (c.strip() for c in text.split(";"))):
+        given, _, expected = clause.partition("=")
+        constraints.append(Constraint(_ref(given), _ref(expected)))
+    return tuple(constraints)
+
+
+def _parse_result(kind: str, slots: str) -> Result:
+    if kind == "float":
+        return Result("float")
+    refs = tuple(_ref(s) for s in slots.split(","))
+    if len(refs) != len(RELATIONS[kind].slots):
+        raise ValueError(f"rules table: {kind} result needs {len(RELATIONS[kind].slots)} slots")
+    return Result(kind, refs)
+
+
+def _op(
+    owner: str,
+    name: str,
+    params: str,
+    constraints: str,
+    result: tuple[str, str],
+    kernel: str,
+    doc: str,
+    *,
+    classmethod: bool = False,
+    semantic: bool = True,
+) -> list[Operation]:
+    """One row: the coordinate operation and, unless ``semantic=False``, its semantic twin.
+
+    ``params`` is ``"name: Kind, ..."``. The semantic twin drops every constraint
+    on a coordinate frame and the result's coordinate frame, and has no kernel.
+    """
+    parsed = tuple(
+        Param(n.strip(), k.strip())
+        for n, _, k in (p.partition(":") for p in params.split(","))
+        if n.strip()
+    )
+    coordinate = Operation(
+        owner,
+        name,
+        parsed,
+        _parse_constraints(constraints),
+        _parse_result(*result),
+        kernel,
+        doc,
+        classmethod=classmethod,
+    )
+    rows = [coordinate]
+    if semantic:
+        semantic_of = {r.name: r.coordinate_of for r in RELATIONS.values() if r.coordinate_of}
+        rows.append(
+            Operation(
+                semantic_of[owner],
+                name,
+                tuple(Param(p.name, semantic_of.get(p.kind, p.kind)) for p in parsed),
+                tuple(
+                    c
+                    for c in coordinate.constraints
+                    if "coord_frame" not in (c.given[1], c.expected[1])
+                ),
+                Result(
+                    semantic_of.get(coordinate.result.kind, coordinate.result.kind),
+                    tuple(s for s in coordinate.result.slots if s[1] != "coord_frame"),
+                ),
+                None,
+                doc,
+                classmethod=classmethod,
+            )
+        )
+    return rows
+
+
+def _self_slots(relation: str, **overrides: str) -> str:
+    """The subject's slots of ``relation`` in order, some replaced."""
+    return ", ".join(overrides.get(s, f"self.{s}") for s in RELATIONS[relation].slots)
+
+
+# The rotation change of coordinate frame, shared by every vector relation.
+_CCF_PARAMS = "orientation: OrientationCoord"
+_CCF_CONSTRAINTS = "orientation.orientation_frame = self.coord_frame"
+_CCF_DOC = (
+    "Express the same relation in another coordinate frame [s], given the orientation "
+    "of the current coordinate frame w.r.t. [s]. Instantaneous: no body constraint."
+)
+
+
+def _change_coordinate_frame(owner: str, kernel: str) -> list[Operation]:
+    return _op(
+        owner,
+        "change_coordinate_frame",
+        _CCF_PARAMS,
+        _CCF_CONSTRAINTS,
+        (owner, _self_slots(owner, coord_frame="orientation.ref_orientation_frame")),
+        kernel,
+        _CCF_DOC,
+        semantic=False,
+    )
+
+
+_ROWS: list[Operation] = [
+    # ---------------------------------------------------------------- Position
+    *_op(
+        "PositionCoord",
+        "inverse",
+        "",
+        "",
+        ("PositionCoord", "self.ref_point, self.ref_body, self.point, self.body, self.coord_frame"),
+        "negate",
+        "The position of the reference point w.r.t. the point: -p.",
+    ),
+    *_op(
+        "PositionCoord",
+        "compose",
+        "other: PositionCoord",
+        "other.point = self.ref_point; other.body = self.ref_body; "
+        "other.coord_frame = self.coord_frame",
+        ("PositionCoord", "self.point, self.body, other.ref_point, other.ref_body, self.coord_frame"),
+        "add",
+        "Chain e|C w.r.t. f|D with f|D w.r.t. g|E into e|C w.r.t. g|E: p + p_other.",
+    ),
+    *_op(
+        "PositionCoord",
+        "change_point",
+        "position: PositionCoord",
+        "position.ref_point = self.point; position.body = self.body; "
+        "position.ref_body = self.body; position.coord_frame = self.coord_frame",
+        ("PositionCoord", "position.point, self.body, self.ref_point, self.ref_body, self.coord_frame"),
+        "add",
+        "Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C: p_arg + p.",
+    ),
+    *_op(
+        "PositionCoord",
+        "change_reference_point",
+        "position: PositionCoord",
+        "position.point = self.ref_point; position.body = self.ref_body; "
+        "position.ref_body = self.ref_body; position.coord_frame = self.coord_frame",
+        ("PositionCoord", "self.point, self.body, position.ref_point, self.ref_body, self.coord_frame"),
+        "add",
+        "Move the reference point from f|D to f2|D, given the position of f|D w.r.t. "
+        "f2|D: p + p_arg.",
+    ),
+    *_change_coordinate_frame("PositionCoord", "rotate_vector"),
+    # ------------------------------------------------------------- Orientation
+    *_op(
+        "OrientationCoord",
+        "inverse",
+        "",
+        "",
+        (
+            "OrientationCoord",
+            "self.ref_orientation_frame, self.ref_body, self.orientation_frame, self.body, "
+            "self.orientation_frame",
+        ),
+        "transpose",
+        "The orientation of the reference frame w.r.t. the frame: R^T.",
+    ),
+    *_op(
+        "OrientationCoord",
+        "compose",
+        "other: OrientationCoord",
+        "other.orientation_frame = self.ref_orientation_frame; other.body = self.ref_body",
+        (
+            "OrientationCoord",
+            "self.orientation_frame, self.body, other.ref_orientation_frame, other.ref_body, "
+            "other.coord_frame",
+        ),
+        "matmul_other_self",
+        "Chain [a]|C w.r.t. [b]|D with [b]|D w.r.t. [c]|E into [a]|C w.r.t. [c]|E: R_other R.",
+    ),
+    *_op(
+        "OrientationCoord",
+        "change_orientation_frame",
+        "orientation: OrientationCoord",
+        "orientation.ref_orientation_frame = self.orientation_frame; "
+        "orientation.body = self.body; orientation.ref_body = self.body",
+        (
+            "OrientationCoord",
+            "orientation.orientation_frame, self.body, self.ref_orientation_frame, "
+            "self.ref_body, self.coord_frame",
+        ),
+        "matmul_self_other",
+        "Move the orientation frame from [a]|C to [a2]|C, given the orientation of [a2]|C "
+        "w.r.t. [a]|C: R R_arg.",
+    ),
+    *_op(
+        "OrientationCoord",
+        "change_reference_orientation_frame",
+        "orientation: OrientationCoord",
+        "orientation.orientation_frame = self.ref_orientation_frame; "
+        "orientation.body = self.ref_body; orientation.ref_body = self.ref_body",
+        (
+            "OrientationCoord",
+            "self.orientation_frame, self.body, orientation.ref_orientation_frame, "
+            "self.ref_body, orientation.coord_frame",
+        ),
+        "matmul_other_self",
+        "Move the reference orientation frame from [b]|D to [b2]|D, given the orientation "
+        "of [b]|D w.r.t. [b2]|D: R_arg R.",
+    ),
+    # -------------------------------------------------------------------- Pose
+    *_op(
+        "PoseCoord",
+        "inverse",
+        "",
+        "",
+        (
+            "PoseCoord",
+            "self.ref_point, self.ref_orientation_frame, self.ref_body, self.point, "
+            "self.orientation_frame, self.body, self.orientation_frame",
+        ),
+        "pose_inverse",
+        "The pose of the reference frame w.r.t. the frame: [R^T, -R^T p].",
+    ),
+    *_op(
+        "PoseCoord",
+        "compose",
+        "other: PoseCoord",
+        "other.point = self.ref_point; other.orientation_frame = self.ref_orientation_frame; "
+        "other.body = self.ref_body",
+        (
+            "PoseCoord",
+            "self.point, self.orientation_frame, self.body, other.ref_point, "
+            "other.ref_orientation_frame, other.ref_body, other.coord_frame",
+        ),
+        "matmul_other_self",
+        "Chain (e,[a])|C w.r.t. (f,[b])|D with (f,[b])|D w.r.t. (g,[c])|E: T_other T.",
+    ),
+    *_op(
+        "PoseCoord",
+        "change_point",
+        "position: PositionCoord",
+        "position.ref_point = self.point; position.body = self.body; "
+        "position.ref_body = self.body; position.coord_frame = self.coord_frame",
+        ("PoseCoord", _self_slots("PoseCoord", point="position.point")),
+        "pose_translate",
+        "Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C in [b]: "
+        "p + p_arg, R unchanged.",
+    ),
+    *_op(
+        "PoseCoord",
+        "change_reference_point",
+        "position: PositionCoord",
+        "position.point = self.ref_point; position.body = self.ref_body; "
+        "position.ref_body = self.ref_body; position.coord_frame = self.coord_frame",
+        ("PoseCoord", _self_slots("PoseCoord", ref_point="position.ref_point")),
+        "pose_translate",
+        "Move the reference point from f|D to f2|D, given the position of f|D w.r.t. f2|D "
+        "in [b]: p + p_arg, R unchanged.",
+    ),
+    *_op(
+        "PoseCoord",
+        "change_orientation_frame",
+        "orientation: OrientationCoord",
+        "orientation.ref_orientation_frame = self.orientation_frame; "
+        "orientation.body = self.body; orientation.ref_body = self.body",
+        ("PoseCoord", _self_slots("PoseCoord", orientation_frame="orientation.orientation_frame")),
+        "pose_rotate_frame",
+        "Move the orientation frame from [a]|C to [a2]|C, given the orientation of [a2]|C "
+        "w.r.t. [a]|C: R R_arg, p unchanged.",
+    ),
+    *_op(
+        "PoseCoord",
+        "change_reference_orientation_frame",
+        "orientation: OrientationCoord",
+        "orientation.orientation_frame = self.ref_orientation_frame; "
+        "orientation.body = self.ref_body; orientation.ref_body = self.ref_body",
+        (
+            "PoseCoord",
+            _self_slots(
+                "PoseCoord",
+                ref_orientation_frame="orientation.ref_orientation_frame",
+                coord_frame="orientation.coord_frame",
+            ),
+        ),
+        "pose_rotate_reference",
+        "Move the reference orientation frame from [b]|D to [b2]|D, given the orientation "
+        "of [b]|D w.r.t. [b2]|D: R_arg R and R_arg p (the pinned coordinate frame follows).",
+    ),
+    *_op(
+        "PoseCoord",
+        "position",
+        "",
+        "",
+        ("PositionCoord", "self.point, self.body, self.ref_point, self.ref_body, self.coord_frame"),
+        "pose_position",
+        "The position part: e|C w.r.t. f|D in [b].",
+    ),
+    *_op(
+        "PoseCoord",
+        "orientation",
+        "",
+        "",
+        (
+            "OrientationCoord",
+            "self.orientation_frame, self.body, self.ref_orientation_frame, self.ref_body, "
+            "self.coord_frame",
+        ),
+        "pose_orientation",
+        "The orientation part: [a]|C w.r.t. [b]|D.",
+    ),
+    *_op(
+        "PoseCoord",
+        "from_position_orientation",
+        "position: PositionCoord, orientation: OrientationCoord",
+        "orientation.body = position.body; orientation.ref_body = position.ref_body; "
+        "orientation.coord_frame = position.coord_frame",
+        (
+            "PoseCoord",
+            "position.point, orientation.orientation_frame, position.body, position.ref_point, "
+            "orientation.ref_orientation_frame, position.ref_body, orientation.coord_frame",
+        ),
+        "pose_from_parts",
+        "Assemble a pose from its position and orientation parts: [R p; 0 1].",
+        classmethod=True,
+    ),
+    *_op(
+        "PoseCoord",
+        "transform",
+        "position: PositionCoord",
+        "position.ref_point = self.point; position.ref_body = self.body; "
+        "position.coord_frame = self.orientation_frame",
+        (
+            "PositionCoord",
+            "position.point, position.body, self.ref_point, self.ref_body, self.coord_frame",
+        ),
+        "pose_transform",
+        "Map the position of x|X w.r.t. e|C in [a] to x|X w.r.t. f|D in [b]: R p_arg + p.",
+    ),
+    # ----------------------------------------------- Linear and angular velocity
+    *_op(
+        "LinearVelocityCoord",
+        "inverse",
+        "",
+        "",
+        ("LinearVelocityCoord", "self.point, self.ref_body, self.body, self.coord_frame"),
+        "negate",
+        "The velocity of D w.r.t. C at the point of D coinciding with e: -v.",
+    ),
+    *_op(
+        "LinearVelocityCoord",
+        "compose",
+        "other: LinearVelocityCoord",
+        "other.point = self.point; other.body = self.ref_body; "
+        "other.coord_frame = self.coord_frame",
+        ("LinearVelocityCoord", "self.point, self.body, other.ref_body, self.coord_frame"),
+        "add",
+        "Chain e|C w.r.t. D with e|D w.r.t. E into e|C w.r.t. E: v + v_other.",
+    ),
+    *_change_coordinate_frame("LinearVelocityCoord", "rotate_vector"),
+    *_op(
+        "LinearVelocityCoord",
+        "change_point",
+        "position: PositionCoord, angular_velocity: AngularVelocityCoord",
+        "position.ref_point = self.point; position.body = self.body; "
+        "position.ref_body = self.body; position.coord_frame = self.coord_frame; "
+        "angular_velocity.body = self.body; angular_velocity.ref_body = self.ref_body; "
+        "angular_velocity.coord_frame = self.coord_frame",
+        ("LinearVelocityCoord", _self_slots("LinearVelocityCoord", point="position.point")),
+        "velocity_change_point",
+        "Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C and the "
+        "angular velocity of C w.r.t. D: v + w x p_arg.",
+    ),
+    *_op(
+        "AngularVelocityCoord",
+        "inverse",
+        "",
+        "",
+        ("AngularVelocityCoord", "self.ref_body, self.body, self.coord_frame"),
+        "negate",
+        "The angular velocity of D w.r.t. C: -w.",
+    ),
+    *_op(
+        "AngularVelocityCoord",
+        "compose",
+        "other: AngularVelocityCoord",
+        "other.body = self.ref_body; other.coord_frame = self.coord_frame",
+        ("AngularVelocityCoord", "self.body, other.ref_body, self.coord_frame"),
+        "add",
+        "Chain C w.r.t. D with D w.r.t. E into C w.r.t. E: w + w_other.",
+    ),
+    *_change_coordinate_frame("AngularVelocityCoord", "rotate_vector"),
+    # ------------------------------------------------------------------- Twist
+    *_op(
+        "TwistCoord",
+        "inverse",
+        "",
+        "",
+        ("TwistCoord", "self.point, self.ref_body, self.body, self.coord_frame"),
+        "negate",
+        "The twist of D w.r.t. C at the point of D coinciding with e: -[v; w].",
+    ),
+    *_op(
+        "TwistCoord",
+        "compose",
+        "other: TwistCoord",
+        "other.point = self.point; other.body = self.ref_body; "
+        "other.coord_frame = self.coord_frame",
+        ("TwistCoord", "self.point, self.body, other.ref_body, self.coord_frame"),
+        "add",
+        "Chain C w.r.t. D with D w.r.t. E, both at point e: [v; w] + [v; w]_other.",
+    ),
+    *_change_coordinate_frame("TwistCoord", "rotate_pair"),
+    *_op(
+        "TwistCoord",
+        "change_point",
+        "position: PositionCoord",
+        "position.ref_point = self.point; position.body = self.body; "
+        "position.ref_body = self.body; position.coord_frame = self.coord_frame",
+        ("TwistCoord", _self_slots("TwistCoord", point="position.point")),
+        "twist_change_point",
+        "Move the velocity reference point from e|C to e2|C, given the position of e2|C "
+        "w.r.t. e|C: v' = v + w x p_arg, w' = w.",
+    ),
+    *_op(
+        "TwistCoord",
+        "from_velocities",
+        "linear: LinearVelocityCoord, angular: AngularVelocityCoord",
+        "angular.body = linear.body; angular.ref_body = linear.ref_body; "
+        "angular.coord_frame = linear.coord_frame",
+        (
+            "TwistCoord",
+            "linear.point, linear.body, linear.ref_body, linear.coord_frame",
+        ),
+        "stack_pair",
+        "Assemble a twist from the linear velocity of its point and the angular velocity.",
+        classmethod=True,
+    ),
+    *_op(
+        "TwistCoord",
+        "linear",
+        "",
+        "",
+        ("LinearVelocityCoord", _self_slots("TwistCoord")),
+        "first_half",
+        "The linear velocity part: of the twist's point.",
+    ),
+    *_op(
+        "TwistCoord",
+        "angular",
+        "",
+        "",
+        ("AngularVelocityCoord", "self.body, self.ref_body, self.coord_frame"),
+        "second_half",
+        "The angular velocity part.",
+    ),
+    *_op(
+        "TwistCoord",
+        "power",
+        "wrench: WrenchCoord",
+        "wrench.point = self.point; wrench.body = self.body; wrench.ref_body = self.ref_body; "
+        "wrench.coord_frame = self.coord_frame",
+        ("float", ""),
+        "power",
+        "The power of the wrench on the twist: v.f + w.t.",
+        semantic=False,
+    ),
+    *_op(
+        "PoseCoord",
+        "integrate",
+        "twist: TwistCoord, dt: float",
+        "twist.point = self.point; twist.body = self.body; twist.ref_body = self.ref_body; "
+        "twist.coord_frame = self.ref_orientation_frame",
+        ("PoseCoord", _self_slots("PoseCoord")),
+        "pose_integrate",
+        "Move the pose along the twist for dt seconds.",
+        semantic=False,
+    ),
+    # ------------------------------------------------- Force, torque and wrench
+    *_op(
+        "ForceCoord",
+        "inverse",
+        "",
+        "",
+        ("ForceCoord", "self.ref_body, self.body, self.coord_frame"),
+        "negate",
+        "Action-reaction: the force on D applied by C, -f.",
+    ),
+    *_change_coordinate_frame("ForceCoord", "rotate_vector"),
+    *_op(
+        "TorqueCoord",
+        "inverse",
+        "",
+        "",
+        ("TorqueCoord", "self.point, self.ref_body, self.body, self.coord_frame"),
+        "negate",
+        "Action-reaction: the torque on D applied by C about the same point, -t.",
+    ),
+    *_change_coordinate_frame("TorqueCoord", "rotate_vector"),
+    *_op(
+        "TorqueCoord",
+        "change_point",
+        "position: PositionCoord, force: ForceCoord",
+        "position.ref_point = self.point; position.body = self.body; "
+        "position.ref_body = self.body; position.coord_frame = self.coord_frame; "
+        "force.body = self.body; force.ref_body = self.ref_body; "
+        "force.coord_frame = self.coord_frame",
+        ("TorqueCoord", _self_slots("TorqueCoord", point="position.point")),
+        "torque_change_point",
+        "Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C and the "
+        "force: t - p_arg x f.",
+    ),
+    *_op(
+        "WrenchCoord",
+        "inverse",
+        "",
+        "",
+        ("WrenchCoord", "self.point, self.ref_body, self.body, self.coord_frame"),
+        "negate",
+        "Action-reaction: the wrench on D applied by C, -[f; t].",
+    ),
+    *_change_coordinate_frame("WrenchCoord", "rotate_pair"),
+    *_op(
+        "WrenchCoord",
+        "change_point",
+        "position: PositionCoord",
+        "position.ref_point = self.point; position.body = self.body; "
+        "position.ref_body = self.body; position.coord_frame = self.coord_frame",
+        ("WrenchCoord", _self_slots("WrenchCoord", point="position.point")),
+        "wrench_change_point",
+        "Move the reference point from e|C to e2|C, given the position of e2|C w.r.t. "
+        "e|C: f' = f, t' = t - p_arg x f.",
+    ),
+    *_op(
+        "WrenchCoord",
+        "from_force_torque",
+        "force: ForceCoord, torque: TorqueCoord",
+        "torque.body = force.body; torque.ref_body = force.ref_body; "
+        "torque.coord_frame = force.coord_frame",
+        ("WrenchCoord", "torque.point, force.body, force.ref_body, force.coord_frame"),
+        "stack_pair",
+        "Assemble a wrench from a force and the torque about the wrench's point.",
+        classmethod=True,
+    ),
+    *_op(
+        "WrenchCoord",
+        "force",
+        "",
+        "",
+        ("ForceCoord", "self.body, self.ref_body, self.coord_frame"),
+        "first_half",
+        "The force part.",
+    ),
+    *_op(
+        "WrenchCoord",
+        "torque",
+        "",
+        "",
+        ("TorqueCoord", _self_slots("WrenchCoord")),
+        "second_half",
+        "The torque part: about the wrench's point.",
+    ),
+]
+
+#: Every operation, keyed by ``(owner, name)``.
+OPERATIONS: Final[dict[tuple[str, str], Operation]] = {(op.owner, op.name): op for op in _ROWS}
+
+
+def operations_of(relation: str) -> tuple[Operation, ...]:
+    """The operations of one relation class, in table order."""
+    return tuple(op for op in _ROWS if op.owner == relation)
+
+
+# --------------------------------------------------------------------------
+# Messages: the same text at run time and in mypy.
+# --------------------------------------------------------------------------
+
+VIOLATION: Final = "{operation}: the {given} must equal the {expected} (expected {want}, given {got})"
+KIND_ERROR: Final = "{operation}: {operand} must be a {kind}, given {got}"
+NAME_ERROR: Final = "{operation}: the {slot} must be a non-empty name, given {got}"
+
+
+def _role(operation: Operation | None, operand: str) -> str:
+    if operand == "self":
+        return "subject" if operation is not None else ""
+    assert operation is not None
+    if len(operation.relation_params) == 1 and not operation.classmethod:
+        return "argument"
+    return f"argument {operand!r}"
+
+
+def _phrase(operation: Operation | None, ref: Ref) -> str:
+    role = _role(operation, ref[0])
+    label = SLOT_LABELS[ref[1]]
+    return f"{label} of the {role}" if role else label
+
+
+def format_violation(
+    operation: Operation | None, relation: str, constraint: Constraint, want: str, got: str
+) -> str:
+    """The message for a broken constraint; ``want``/``got`` are already quoted names.
+
+    ``operation`` is None for a construction-time (pinned) constraint.
+    """
+    return VIOLATION.format(
+        operation=operation.label if operation is not None else relation,
+        given=_phrase(operation, constraint.given),
+        expected=_phrase(operation, constraint.expected),
+        want=want,
+        got=got,
+    )
+
+
+def format_kind_error(operation: Operation, operand: str, got: str) -> str:
+    """The message for an argument of the wrong relation (or not a relation)."""
+    role = _role(operation, operand)
+    return KIND_ERROR.format(
+        operation=operation.label,
+        operand=f"the {role}",
+        kind=operation.operand_kind(operand),
+        got=got,
+    )
+
+
+def format_name_error(relation: str, slot: Slot, got: str) -> str:
+    """The message for a name that is not a non-empty string."""
+    return NAME_ERROR.format(operation=relation, slot=SLOT_LABELS[slot], got=got)
+
+
+def quote(name: str) -> str:
+    """How a name appears in messages."""
+    return f'"{name}"'
+
+
+def _table_hash() -> str:
+    digest = hashlib.sha256()
+    for relation in RELATIONS.values():
+        digest.update(repr(relation).encode())
+    for op in _ROWS:
+        digest.update(repr(op).encode())
+    for template in (VIOLATION, KIND_ERROR, NAME_ERROR):
+        digest.update(template.encode())
+    return digest.hexdigest()[:16]
+
+
+#: A fingerprint of the whole table; the plugin reports it so caches refresh.
+TABLE_HASH: Final[str] = _table_hash()
