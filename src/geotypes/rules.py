@@ -34,8 +34,10 @@ __all__ = [
     "TABLE_HASH",
     "format_kind_error",
     "format_name_error",
+    "format_unchecked",
     "format_violation",
     "operations_of",
+    "quote",
 ]
 
 # --------------------------------------------------------------------------
@@ -889,6 +891,10 @@ def operations_of(relation: str) -> tuple[Operation, ...]:
 VIOLATION: Final = "{operation}: the {given} must equal the {expected} (expected {want}, given {got})"
 KIND_ERROR: Final = "{operation}: {operand} must be a {kind}, given {got}"
 NAME_ERROR: Final = "{operation}: the {slot} must be a non-empty name, given {got}"
+UNCHECKED: Final = (
+    "{operation}: cannot check statically that the {given} equals the {expected}: "
+    "{got} is not a literal name (the runtime checks it)"
+)
 
 
 def _role(operation: Operation | None, operand: str) -> str:
@@ -938,6 +944,16 @@ def format_name_error(relation: str, slot: Slot, got: str) -> str:
     return NAME_ERROR.format(operation=relation, slot=SLOT_LABELS[slot], got=got)
 
 
+def format_unchecked(operation: Operation | None, relation: str, constraint: Constraint, got: str) -> str:
+    """The opt-in note that a constraint holds a non-literal name and is left to run time."""
+    return UNCHECKED.format(
+        operation=operation.label if operation is not None else relation,
+        given=_phrase(operation, constraint.given),
+        expected=_phrase(operation, constraint.expected),
+        got=got,
+    )
+
+
 def quote(name: str) -> str:
     """How a name appears in messages."""
     return f'"{name}"'
@@ -949,7 +965,7 @@ def _table_hash() -> str:
         digest.update(repr(relation).encode())
     for op in _ROWS:
         digest.update(repr(op).encode())
-    for template in (VIOLATION, KIND_ERROR, NAME_ERROR):
+    for template in (VIOLATION, KIND_ERROR, NAME_ERROR, UNCHECKED):
         digest.update(template.encode())
     return digest.hexdigest()[:16]
 

@@ -1,0 +1,285 @@
+"""Operation calls: check every constraint of the table, infer the exact result type.
+
+The signature hook loosens each relation parameter to ``Any`` so that mypy's
+own generic check does not pre-empt ours; the method hook then checks the
+argument kinds (``geo-kind``) and every equality constraint of the operation,
+reporting each broken one at the offending argument with the runtime's text,
+and builds the result type from the table's result slots.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+
+from mypy.maptype import map_instance_to_supertype
+from mypy.nodes import Context, Expression
+from mypy.plugin import MethodContext, MethodSigContext
+from mypy.subtypes import is_same_type
+from mypy.typeops import make_simplified_union
+from mypy.types import (
+    AnyType,
+    CallableType,
+    Instance,
+    ProperType,
+    Type,
+    TypeOfAny,
+    TypeType,
+    UnionType,
+    get_proper_type,
+)
+
+from geotypes.rules import (
+    RELATIONS,
+    Constraint,
+    Operation,
+    format_kind_error,
+    format_unchecked,
+    format_violation,
+    operations_of,
+)
+from geotypes_mypy._codes import ERROR_CODES, KIND, UNCHECKED
+from geotypes_mypy._names import Names, names_of, same_type_variable
+
+PACKAGE = "geotypes"
+#: At most this many combinations of union members are checked one by one.
+MAX_COMBINATIONS = 64
+
+
+@dataclass(frozen=True, eq=False)
+class View:
+    """One operand seen as a relation: its slot names by slot (all unknown for Any)."""
+
+    slots: dict[str, Names]
+
+    @classmethod
+    def unknown(cls, kind: str, typ: Type) -> View:
+        return cls({slot: Names(None, typ) for slot in RELATIONS[kind].slots})
+
+
+class KindMismatch(Exception):
+    """An operand is not a relation of the kind the operation needs."""
+
+    def __init__(self, shown: str) -> None:
+        super().__init__(shown)
+        self.shown = shown
+
+
+def _relation_views(typ: Type, kind: str) -> list[View]:
+    """The operand as relations of ``kind``: one view per union member."""
+    proper = get_proper_type(typ)
+    if isinstance(proper, AnyType):
+        return [View.unknown(kind, proper)]
+    if isinstance(proper, UnionType):
+        views: list[View] = []
+        for item in proper.relevant_items():
+            views.extend(_relation_views(item, kind))
+        return views
+    if isinstance(proper, Instance):
+        target = f"{PACKAGE}.{kind}"
+        for base in proper.type.mro:
+            if base.fullname == target:
+                mapped = map_instance_to_supertype(proper, base)
+                slots = RELATIONS[kind].slots
+                if len(mapped.args) != len(slots):
+                    return [View.unknown(kind, AnyType(TypeOfAny.from_error))]
+                return [View(dict(zip(slots, (names_of(a) for a in mapped.args))))]
+        raise KindMismatch(proper.type.name)
+    raise KindMismatch(_shown_type(proper))
+
+
+def _shown_type(proper: ProperType) -> str:
+    """A non-relation type as the runtime would name it (``type(x).__name__``)."""
+    if isinstance(proper, TypeType) or (
+        isinstance(proper, CallableType) and proper.is_type_obj()
+    ):
+        return "type"
+    if isinstance(proper, CallableType):
+        return "function"
+    text = str(proper)
+    return "NoneType" if text == "None" else text
+
+
+@dataclass
+class Violation:
+    constraint: Constraint
+    given: Names
+    expected: Names
+
+
+def check_constraints(
+    constraints: Iterable[Constraint], views: dict[str, View]
+) -> tuple[list[Violation], list[Violation]]:
+    """The broken constraints, and those left unchecked for want of literal names."""
+    broken: list[Violation] = []
+    unchecked: list[Violation] = []
+    for constraint in constraints:
+        given = views[constraint.given[0]].slots[constraint.given[1]]
+        expected = views[constraint.expected[0]].slots[constraint.expected[1]]
+        if given.values is None or expected.values is None:
+            if not same_type_variable(given, expected):
+                unchecked.append(Violation(constraint, given, expected))
+            continue
+        if len(given.values) != 1 or given.values != expected.values:
+            broken.append(Violation(constraint, given, expected))
+    return broken, unchecked
+
+
+def _fits(op: Operation, views: dict[str, View]) -> bool:
+    broken, _ = check_constraints(op.constraints, views)
+    return not broken
+
+
+def suggestions(op: Operation, views: dict[str, View]) -> list[str]:
+    """Other operations this call's operands fit, for a note beside the error."""
+    if op.classmethod or len(op.relation_params) != 1:
+        return []
+    param = op.relation_params[0]
+    notes: list[str] = []
+    for other in operations_of(op.owner):
+        if other is op or other.classmethod or len(other.relation_params) != 1:
+            continue
+        other_param = other.relation_params[0]
+        if other_param.kind != param.kind:
+            continue
+        renamed = {"self": views["self"], other_param.name: views[param.name]}
+        if _fits(other, renamed):
+            notes.append(
+                f"the argument fits {other.label} instead: did you mean "
+                f".{other.name}(...)?"
+            )
+    if param.kind == op.owner:
+        swapped = {"self": views[param.name], param.name: views["self"]}
+        if _fits(op, swapped):
+            notes.append(
+                f"the subject and the argument fit {op.label} the other way round: "
+                f"did you mean argument.{op.name}(subject)?"
+            )
+    return notes
+
+
+class CallSite:
+    """The operands of one call of an operation, with their expressions and types."""
+
+    def __init__(self, op: Operation, ctx: MethodContext) -> None:
+        self.op = op
+        self.ctx = ctx
+        self.types: dict[str, Type] = {}
+        self.exprs: dict[str, Expression] = {}
+        names = ctx.callee_arg_names
+        for index, name in enumerate(names):
+            if name is None or index >= len(ctx.arg_types) or not ctx.arg_types[index]:
+                continue
+            self.types[name] = ctx.arg_types[index][0]
+            self.exprs[name] = ctx.args[index][0]
+        if not op.classmethod and "self" not in self.types:
+            self.types["self"] = ctx.type
+
+    def context(self, operand: str) -> Context:
+        return self.exprs.get(operand, self.ctx.context)
+
+
+def _combinations(per_operand: dict[str, list[View]]) -> list[dict[str, View]]:
+    keys = list(per_operand)
+    count = 1
+    for views in per_operand.values():
+        count *= len(views)
+    if count > MAX_COMBINATIONS:
+        return []
+    return [dict(zip(keys, combo)) for combo in itertools.product(*per_operand.values())]
+
+
+def operation_result(op: Operation, ctx: MethodContext) -> Type:
+    """The method hook: check the call, report what is broken, return the result type."""
+    site = CallSite(op, ctx)
+    per_operand: dict[str, list[View]] = {}
+    kind_broken = False
+    for operand in op.operands:
+        kind = op.operand_kind(operand)
+        if operand not in site.types:  # a missing argument: mypy reports it
+            return AnyType(TypeOfAny.from_error)
+        try:
+            per_operand[operand] = _relation_views(site.types[operand], kind)
+        except KindMismatch as mismatch:
+            ctx.api.fail(
+                format_kind_error(op, operand, mismatch.shown), site.context(operand), code=KIND
+            )
+            kind_broken = True
+    if kind_broken:
+        return AnyType(TypeOfAny.from_error)
+
+    combos = _combinations(per_operand)
+    if not combos:  # too many union members to enumerate: check as unknown
+        combos = [{o: View.unknown(op.operand_kind(o), AnyType(TypeOfAny.special_form))
+                   for o in per_operand}]
+    reported: set[str] = set()
+    results: list[Type] = []
+    any_broken = False
+    for views in combos:
+        broken, unchecked = check_constraints(op.constraints, views)
+        for violation in broken:
+            any_broken = True
+            message = format_violation(
+                op, op.owner, violation.constraint, violation.expected.shown(),
+                violation.given.shown(),
+            )
+            if message not in reported:
+                reported.add(message)
+                ctx.api.fail(
+                    message,
+                    site.context(violation.constraint.given[0]),
+                    code=ERROR_CODES[violation.constraint.family],
+                )
+        for violation in unchecked:
+            message = format_unchecked(
+                op, op.owner, violation.constraint,
+                _unknown_shown(violation.given, violation.expected),
+            )
+            if message not in reported:
+                reported.add(message)
+                ctx.api.fail(message, site.context(violation.constraint.given[0]),
+                             code=UNCHECKED)
+        if broken:
+            for note in suggestions(op, views):
+                if note not in reported:
+                    reported.add(note)
+                    ctx.api.note(note, site.context(broken[0].constraint.given[0]))
+        results.append(_result_type(op, views, ctx))
+    if any_broken and len(combos) == 1:
+        return AnyType(TypeOfAny.from_error)
+    return _union(results)
+
+
+def _unknown_shown(given: Names, expected: Names) -> str:
+    return given.shown() if given.values is None else expected.shown()
+
+
+def _union(types: Sequence[Type]) -> Type:
+    unique: list[Type] = []
+    for typ in types:
+        if not any(is_same_type(typ, seen) for seen in unique):
+            unique.append(typ)
+    return unique[0] if len(unique) == 1 else make_simplified_union(unique)
+
+
+def _result_type(op: Operation, views: dict[str, View], ctx: MethodContext) -> Type:
+    if op.result.kind == "float":
+        return ctx.api.named_generic_type("builtins.float", [])
+    args = [views[operand].slots[slot].type for operand, slot in op.result.slots]
+    return ctx.api.named_generic_type(f"{PACKAGE}.{op.result.kind}", args)
+
+
+def loosen_signature(op: Operation, ctx: MethodSigContext) -> CallableType:
+    """The signature hook: relation parameters (and an unbound ``self``) become Any."""
+    relation_params = {p.name for p in op.relation_params} | {"self"}
+    signature = ctx.default_signature
+    loose = AnyType(TypeOfAny.special_form)
+    arg_types = [
+        loose if name in relation_params else typ
+        for name, typ in zip(signature.arg_names, signature.arg_types)
+    ]
+    return signature.copy_modified(arg_types=arg_types)
+
+
+MethodHook = Callable[[MethodContext], Type]

@@ -1,0 +1,136 @@
+"""The plugin class: thin hooks that dispatch by fully qualified name to the table.
+
+Every hook is guarded: an unexpected exception becomes a ``geo-plugin``
+diagnostic at the call and the default type, never a mypy crash.
+"""
+
+from __future__ import annotations
+
+import functools
+import traceback
+from collections.abc import Callable
+from typing import Any, TypeVar
+
+from mypy.nodes import TypeInfo
+from mypy.plugin import (
+    FunctionContext,
+    MethodContext,
+    MethodSigContext,
+    Plugin,
+    ReportConfigContext,
+)
+from mypy.types import CallableType, Type
+
+from geotypes.rules import OPERATIONS, RELATIONS, TABLE_HASH, Operation, Relation
+from geotypes_mypy._codes import PLUGIN
+from geotypes_mypy._construct import constructed
+from geotypes_mypy._operations import PACKAGE, loosen_signature, operation_result
+
+__version__ = "0.1.0"
+
+_Ctx = TypeVar("_Ctx", FunctionContext, MethodContext, MethodSigContext)
+_R = TypeVar("_R")
+
+#: Class methods that construct a relation from names (not operations of the table).
+CONSTRUCTOR_METHODS = frozenset({"from_rotation_translation"})
+
+
+def _guarded(
+    hook: Callable[[_Ctx], _R], fallback: Callable[[_Ctx], _R], what: str
+) -> Callable[[_Ctx], _R]:
+    """Run ``hook``; on any exception report ``geo-plugin`` and return the fallback."""
+
+    @functools.wraps(hook)
+    def run(ctx: _Ctx) -> _R:
+        try:
+            return hook(ctx)
+        except Exception as error:  # noqa: BLE001 - the user's type check must go on
+            where = traceback.extract_tb(error.__traceback__)[-1]
+            ctx.api.fail(
+                f"geotypes plugin: internal error while checking {what} "
+                f"({type(error).__name__}: {error} at {where.name}:{where.lineno}); "
+                "this call was not checked, please report it",
+                ctx.context,
+                code=PLUGIN,
+            )
+            return fallback(ctx)
+
+    return run
+
+
+def _default_return(ctx: FunctionContext | MethodContext) -> Type:
+    return ctx.default_return_type
+
+
+def _default_signature(ctx: MethodSigContext) -> CallableType:
+    return ctx.default_signature
+
+
+class GeotypesPlugin(Plugin):
+    """Checks geotypes operations; see ``geotypes.rules`` for what is checked."""
+
+    def _relation_of(self, class_fullname: str) -> str | None:
+        """The geotypes relation a class is or derives from, by fully qualified name."""
+        module, _, name = class_fullname.rpartition(".")
+        if module == PACKAGE and name in RELATIONS:
+            return name
+        if module in ("builtins", "typing", "typing_extensions", "numpy") or not module:
+            return None
+        try:
+            node = self.lookup_fully_qualified(class_fullname)
+        except (KeyError, AssertionError):
+            return None
+        info = node.node if node is not None else None
+        if not isinstance(info, TypeInfo):
+            return None
+        for base in info.mro[1:]:
+            base_module, _, base_name = base.fullname.rpartition(".")
+            if base_module == PACKAGE and base_name in RELATIONS:
+                return base_name
+        return None
+
+    def _operation(self, fullname: str) -> Operation | None:
+        class_fullname, _, method = fullname.rpartition(".")
+        if method.startswith("__"):
+            return None
+        relation = self._relation_of(class_fullname)
+        if relation is None:
+            return None
+        return OPERATIONS.get((relation, method))
+
+    def get_function_hook(self, fullname: str) -> Callable[[FunctionContext], Type] | None:
+        module, _, name = fullname.rpartition(".")
+        if module != PACKAGE or name not in RELATIONS:
+            return None
+        return _guarded(_constructor(RELATIONS[name]), _default_return, f"{name}(...)")
+
+    def get_method_signature_hook(
+        self, fullname: str
+    ) -> Callable[[MethodSigContext], CallableType] | None:
+        op = self._operation(fullname)
+        if op is None:
+            return None
+        return _guarded(
+            functools.partial(loosen_signature, op), _default_signature, op.label
+        )
+
+    def get_method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
+        op = self._operation(fullname)
+        if op is not None:
+            return _guarded(functools.partial(operation_result, op), _default_return, op.label)
+        class_fullname, _, method = fullname.rpartition(".")
+        if method in CONSTRUCTOR_METHODS:
+            relation = self._relation_of(class_fullname)
+            if relation is not None:
+                return _guarded(
+                    _constructor(RELATIONS[relation]), _default_return, f"{relation}.{method}"
+                )
+        return None
+
+    def report_config_data(self, ctx: ReportConfigContext) -> Any:
+        """The table's fingerprint: editing the rules invalidates mypy's cache."""
+        return {"geotypes_rules": TABLE_HASH, "geotypes_mypy": __version__}
+
+
+def _constructor(relation: Relation) -> Callable[[FunctionContext | MethodContext], Type]:
+    return functools.partial(constructed, relation)
