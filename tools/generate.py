@@ -1,0 +1,467 @@
+"""Write the typed interface and the README tables from the rules table.
+
+``python tools/generate.py`` writes ``stubs/geotypes-stubs/__init__.pyi``,
+``stubs/geotypes-stubs/py.typed`` and the generated sections of ``README.md``;
+``python tools/generate.py --check`` writes nothing and exits 1 if any of them
+is out of date. Everything is derived from ``geotypes.rules``: no constraint is
+restated here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import re
+import sys
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "src"))
+
+from geotypes import _errors, rules  # noqa: E402  (needs the sys.path line above)
+
+STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
+STUB = STUB_DIR / "__init__.pyi"
+PY_TYPED = STUB_DIR / "py.typed"
+README = ROOT / "README.md"
+
+#: Extra constructors (class methods taking names then arrays), per class.
+ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
+    "PoseCoord": ("from_rotation_translation", ("rotation", "translation")),
+}
+
+Ref = tuple[str, str]
+
+
+def camel(text: str) -> str:
+    """``ref_point`` -> ``RefPoint``."""
+    return "".join(part.capitalize() for part in text.split("_"))
+
+
+def class_var(slot: str) -> str:
+    """The class TypeVar of a slot."""
+    return f"_{camel(slot)}"
+
+
+def literal_var(slot: str) -> str:
+    """The LiteralString-bound TypeVar of a slot, used by constructors."""
+    return f"_Lit{camel(slot)}"
+
+
+# --------------------------------------------------------------------------
+# Union-find over (operand, slot) pairs.
+# --------------------------------------------------------------------------
+
+
+class UnionFind:
+    """Groups of (operand, slot) pairs that constraints make equal."""
+
+    def __init__(self, items: Iterable[Ref]) -> None:
+        self.parent: dict[Ref, Ref] = {item: item for item in items}
+
+    def find(self, item: Ref) -> Ref:
+        root = item
+        while self.parent[root] != root:
+            root = self.parent[root]
+        self.parent[item] = root
+        return root
+
+    def union(self, a: Ref, b: Ref) -> None:
+        ra, rb = self.find(a), self.find(b)
+        if ra != rb:
+            self.parent[rb] = ra
+
+    def groups(self) -> list[list[Ref]]:
+        """The groups, each in item order, ordered by their first item."""
+        by_root: dict[Ref, list[Ref]] = {}
+        for item in self.parent:
+            by_root.setdefault(self.find(item), []).append(item)
+        return list(by_root.values())
+
+
+def operation_refs(op: rules.Operation) -> list[Ref]:
+    """Every (operand, slot) pair of an operation, subject first, in slot order."""
+    return [
+        (operand, slot)
+        for operand in op.operands
+        for slot in rules.RELATIONS[op.operand_kind(operand)].slots
+    ]
+
+
+def operation_groups(op: rules.Operation, *, pinned: bool = False) -> UnionFind:
+    """The union-find of an operation's constraints (and, if asked, every operand's pin)."""
+    uf = UnionFind(operation_refs(op))
+    for constraint in op.constraints:
+        uf.union(constraint.given, constraint.expected)
+    if pinned:
+        for operand in op.operands:
+            pin = rules.RELATIONS[op.operand_kind(operand)].pinned
+            if pin is not None:
+                uf.union((operand, pin[0]), (operand, pin[1]))
+    return uf
+
+
+def operation_typevars(op: rules.Operation) -> dict[Ref, str]:
+    """The TypeVar of every (operand, slot): the subject's class TypeVar or a fresh one."""
+    uf = operation_groups(op)
+    names: dict[Ref, str] = {}
+    for group in uf.groups():
+        subject = [slot for operand, slot in group if operand == "self"]
+        if len(subject) > 1:
+            raise ValueError(f"{op.label}: constraints equate subject slots {subject}")
+        if subject:
+            name = class_var(subject[0])
+        else:
+            operand, slot = group[0]
+            name = f"_{camel(operand)}{camel(slot)}"
+        for ref in group:
+            names[ref] = name
+    return names
+
+
+def table_errors() -> list[str]:
+    """Inconsistencies of the rules table that would make the stub wrong."""
+    errors = []
+    for op in rules.OPERATIONS.values():
+        refs = [ref for c in op.constraints for ref in (c.given, c.expected)]
+        refs += list(op.result.slots)
+        for operand, slot in refs:
+            if slot not in rules.RELATIONS[op.operand_kind(operand)].slots:
+                errors.append(f"{op.label}: {operand!r} has no slot {slot!r}")
+        if op.result.kind != "float":
+            want = len(rules.RELATIONS[op.result.kind].slots)
+            if len(op.result.slots) != want:
+                errors.append(
+                    f"{op.label}: the result {op.result.kind} has {want} slots, "
+                    f"the table gives {len(op.result.slots)}"
+                )
+    return errors
+
+
+# --------------------------------------------------------------------------
+# The stub.
+# --------------------------------------------------------------------------
+
+
+def generic(kind: str, args: Sequence[str]) -> str:
+    return f"{kind}[{', '.join(args)}]"
+
+
+def relation_type(kind: str, operand: str, names: dict[Ref, str]) -> str:
+    return generic(kind, [names[(operand, slot)] for slot in rules.RELATIONS[kind].slots])
+
+
+def result_type(op: rules.Operation, names: dict[Ref, str]) -> str:
+    if op.result.kind == "float":
+        return "float"
+    return generic(op.result.kind, [names[ref] for ref in op.result.slots])
+
+
+def docstring(text: str, indent: str) -> list[str]:
+    return [f'{indent}"""{text}"""']
+
+
+def stub_operation(op: rules.Operation) -> list[str]:
+    """One operation as a method (or class method) of its owner."""
+    names = operation_typevars(op)
+    params: list[str] = ["cls" if op.classmethod else "self"]
+    for param in op.params:
+        if param.is_relation:
+            params.append(f"{param.name}: {relation_type(param.kind, param.name, names)}")
+        elif param.kind == "float":
+            params.append(f"{param.name}: float")
+        else:
+            raise ValueError(f"{op.label}: unknown parameter kind {param.kind!r}")
+    lines = ["    @classmethod"] if op.classmethod else []
+    lines.append(f"    def {op.name}({', '.join(params)}) -> {result_type(op, names)}:")
+    lines += docstring(op.doc, "        ")
+    return lines
+
+
+def constructor_overloads(
+    relation: rules.Relation, name: str, arrays: Sequence[str], *, classmethod: bool
+) -> list[str]:
+    """The two overloads of a constructor: literal names first, then plain ``str``."""
+    pin = dict([relation.pinned]) if relation.pinned else {}
+    literal = {slot: literal_var(pin.get(slot, slot)) for slot in relation.slots}
+    first = "cls" if classmethod else "self"
+    out: list[str] = []
+    for variant in ("literal", "str"):
+        params: list[str] = []
+        if variant == "literal":
+            args = [literal[slot] for slot in relation.slots]
+            params += [f"{slot}: {literal[slot]}" for slot in relation.slots]
+        else:
+            args = ["str"] * len(relation.slots)
+            params += [f"{slot}: str" for slot in relation.slots]
+        params += arrays
+        own = generic(relation.name, args)
+        if classmethod:
+            out += ["    @overload", "    @classmethod"]
+            sig = f"    def {name}({first}, {', '.join(params)}) -> {own}: ..."
+        else:
+            out.append("    @overload")
+            sig = f"    def {name}(self: {own}, {', '.join(params)}) -> None: ..."
+        if variant == "str":
+            # mypy reads LiteralString as str, so to it the fallback is unreachable.
+            sig += "  # type: ignore[overload-cannot-match]"
+        out.append(sig)
+    return out
+
+
+def constructor_arrays(relation: rules.Relation) -> list[str]:
+    if not relation.coordinate:
+        return []
+    if relation.components:
+        return [
+            "numbers: ArrayLike | None = None",
+            "*",
+            *(f"{part}: ArrayLike | None = None" for part in relation.components),
+        ]
+    return ["numbers: ArrayLike"]
+
+
+def stub_relation(relation: rules.Relation) -> list[str]:
+    """One relation class."""
+    lines = [f"class {relation.name}(Generic[{', '.join(class_var(s) for s in relation.slots)}]):"]
+    summary = relation.summary
+    if relation.coordinate:
+        summary += f"; numbers {relation.shape}: {relation.numbers}"
+    if relation.pinned:
+        summary += f" ({relation.pinned[0]} = {relation.pinned[1]})"
+    lines += docstring(summary[0].upper() + summary[1:] + ".", "    ")
+    lines += constructor_overloads(
+        relation, "__init__", constructor_arrays(relation), classmethod=False
+    )
+    if relation.name in ALT_CONSTRUCTORS:
+        name, arrays = ALT_CONSTRUCTORS[relation.name]
+        lines += constructor_overloads(
+            relation, name, [f"{a}: ArrayLike" for a in arrays], classmethod=True
+        )
+    for slot in relation.slots:
+        lines += ["    @property", f"    def {slot}(self) -> {class_var(slot)}: ..."]
+    names = ", ".join(class_var(s) for s in relation.slots)
+    lines += ["    @property", f"    def names(self) -> tuple[{names}]: ..."]
+    if relation.coordinate:
+        lines.append(
+            "    def __array__(self, dtype: DTypeLike = None, copy: bool | None = None)"
+            " -> NDArray[np.float64]: ..."
+        )
+    for op in rules.operations_of(relation.name):
+        lines += stub_operation(op)
+    return lines
+
+
+def stub_semantic_error() -> list[str]:
+    """SemanticError, with the signature of ``geotypes._errors.SemanticError``."""
+    cls = _errors.SemanticError
+    signature = inspect.signature(cls.__init__)
+    params = ["self"]
+    star = False
+    for param in list(signature.parameters.values())[1:]:
+        if param.kind is param.KEYWORD_ONLY and not star:
+            params.append("*")
+            star = True
+        default = " = None" if param.default is None else ""
+        params.append(f"{param.name}: {param.annotation}{default}")
+    skip = {"self", "message"}
+    attrs = [(n, p.annotation) for n, p in signature.parameters.items() if n not in skip]
+    doc = (cls.__doc__ or "").strip().splitlines()[0]
+    lines = [f"class SemanticError({cls.__mro__[1].__name__}):", f'    """{doc}"""']
+    lines += [f"    {name}: {annotation}" for name, annotation in attrs]
+    lines.append(f"    def __init__({', '.join(params)}) -> None: ...")
+    return lines
+
+
+def render_stub() -> str:
+    """The whole ``__init__.pyi``."""
+    classes = list(rules.RELATIONS.values())
+    slots = list(rules.SLOT_LABELS)
+    body: list[str] = []
+    for relation in classes:
+        body += ["", "", *stub_relation(relation)]
+    text = "\n".join(body)
+    used_fresh = sorted(
+        set(re.findall(r"\b_[A-Z][A-Za-z]*\b", text))
+        - {*(class_var(s) for s in slots), *(literal_var(s) for s in slots)}
+    )
+    exports = sorted(["Lit", "SemanticError", *(r.name for r in classes)])
+    head = [
+        '"""The typed interface of geotypes.',
+        "",
+        "Generated by tools/generate.py from geotypes.rules; do not edit. Run",
+        "``python tools/generate.py`` after changing the rules table.",
+        '"""',
+        "",
+        "from typing import Generic, TypeVar, overload",
+        "from typing import Literal as Lit",
+        "",
+        "import numpy as np",
+        "from numpy.typing import ArrayLike, DTypeLike, NDArray",
+        "from typing_extensions import LiteralString",
+        "",
+        "__all__ = [",
+        *(f'    "{name}",' for name in exports),
+        "]",
+        "",
+        "# One invariant TypeVar per slot: the class type parameters.",
+        *(f'{class_var(s)} = TypeVar("{class_var(s)}", bound=str)' for s in slots),
+        "",
+        "# Constructors: bound to LiteralString so that pyright keeps literal names.",
+        *(f'{literal_var(s)} = TypeVar("{literal_var(s)}", bound=LiteralString)' for s in slots),
+        "",
+        "# Method-level TypeVars: names an operation relates that the subject does not hold.",
+        *(f'{name} = TypeVar("{name}", bound=str)' for name in used_fresh),
+        "",
+        "",
+        *stub_semantic_error(),
+    ]
+    return "\n".join(head) + text + "\n"
+
+
+# --------------------------------------------------------------------------
+# The README tables.
+# --------------------------------------------------------------------------
+
+
+def operand_label(op: rules.Operation, operand: str) -> str:
+    """The contract's notation: S the subject, A a sole argument, else the parameter name."""
+    if operand == "self":
+        return "S"
+    if len(op.relation_params) == 1:
+        return "A"
+    return operand
+
+
+def ref_label(op: rules.Operation, ref: Ref) -> str:
+    return f"{operand_label(op, ref[0])}.{ref[1]}"
+
+
+def code(text: str) -> str:
+    return f"`{text}`"
+
+
+def table(header: Sequence[str], rows: Iterable[Sequence[str]]) -> str:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(cell.replace("|", "\\|") for cell in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def relations_table() -> str:
+    rows = []
+    for relation in rules.RELATIONS.values():
+        shape = f"{relation.shape}: {relation.numbers}" if relation.coordinate else "—"
+        summary = relation.summary
+        if relation.pinned:
+            summary += f"; pinned: {relation.pinned[0]} = {relation.pinned[1]}"
+        rows.append((code(relation.name), code(", ".join(relation.slots)), shape, summary))
+    return table(("class", "type parameters", "numbers (shape)", "summary"), rows)
+
+
+def operations_table() -> str:
+    rows = []
+    for op in rules.OPERATIONS.values():
+        method = ("classmethod " if op.classmethod else "") + code(op.name)
+        args = ", ".join(f"{p.name}: {p.kind}" for p in op.params) or "—"
+        constraints = (
+            "; ".join(
+                f"{ref_label(op, c.given)} = {ref_label(op, c.expected)}" for c in op.constraints
+            )
+            or "—"
+        )
+        if op.result.kind == "float":
+            result = "float"
+        else:
+            result = generic(op.result.kind, [ref_label(op, ref) for ref in op.result.slots])
+        rows.append((code(op.owner), method, args, constraints, result))
+    legend = (
+        "S is the subject, A the argument (a parameter's name where there are several); "
+        "`A.ref_point = S.point` reads \"the argument's reference point must equal the "
+        "subject's point\"."
+    )
+    header = ("class", "method", "arguments", "constraints", "result")
+    return legend + "\n\n" + table(header, rows)
+
+
+def codes_table() -> str:
+    rows = [
+        (code(c.name), c.description, "yes" if c.default_enabled else "**no** (opt in)")
+        for c in rules.CODES
+    ]
+    return table(("error code", "reports", "on by default"), rows)
+
+
+SECTIONS = {"relations": relations_table, "operations": operations_table, "codes": codes_table}
+
+
+def begin(name: str) -> str:
+    return f"<!-- BEGIN GENERATED: {name} -->"
+
+
+def end(name: str) -> str:
+    return f"<!-- END GENERATED: {name} -->"
+
+
+def render_readme(current: str | None) -> str:
+    """README.md with only the text between each pair of markers replaced."""
+    text = current if current is not None else "# geotypes\n"
+    for name, render in SECTIONS.items():
+        block = f"{begin(name)}\n{render()}\n{end(name)}"
+        pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
+        if pattern.search(text) is not None:
+            start, stop = next(pattern.finditer(text)).span()
+            text = text[:start] + block + text[stop:]
+        else:
+            text = text.rstrip("\n") + "\n\n" + block + "\n"
+    return text
+
+
+# --------------------------------------------------------------------------
+# Main.
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Output:
+    path: Path
+    text: str
+
+
+def outputs() -> list[Output]:
+    errors = table_errors()
+    if errors:
+        raise SystemExit("rules table inconsistent:\n  " + "\n  ".join(errors))
+    readme = README.read_text(encoding="utf-8") if README.exists() else None
+    return [
+        Output(STUB, render_stub()),
+        Output(PY_TYPED, "partial\n"),
+        Output(README, render_readme(readme)),
+    ]
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="exit 1 if anything is stale")
+    args = parser.parse_args(argv)
+    stale = []
+    for out in outputs():
+        current = out.path.read_text(encoding="utf-8") if out.path.exists() else None
+        if current == out.text:
+            continue
+        stale.append(out.path)
+        if not args.check:
+            out.path.parent.mkdir(parents=True, exist_ok=True)
+            out.path.write_text(out.text, encoding="utf-8")
+    for path in stale:
+        verb = "out of date" if args.check else "wrote"
+        print(f"{verb}: {path.relative_to(ROOT)}")
+    if args.check and stale:
+        print("run `python tools/generate.py` to regenerate", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
