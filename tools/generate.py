@@ -204,6 +204,9 @@ def constructor_overloads(
         else:
             out.append("    @overload")
             sig = f"    def {name}(self: {own}, {', '.join(params)}) -> None: ..."
+        if classmethod and variant == "literal":
+            # The literal result is narrower than the str one, which pyright flags.
+            sig += "  # pyright: ignore[reportOverlappingOverload]"
         if variant == "str":
             # mypy reads LiteralString as str, so to it the fallback is unreachable.
             sig += "  # type: ignore[overload-cannot-match]"
@@ -246,7 +249,7 @@ def stub_relation(relation: rules.Relation) -> list[str]:
     lines += ["    @property", f"    def names(self) -> tuple[{names}]: ..."]
     if relation.coordinate:
         lines.append(
-            "    def __array__(self, dtype: DTypeLike = None, copy: bool | None = None)"
+            "    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None)"
             " -> NDArray[np.float64]: ..."
         )
     for op in rules.operations_of(relation.name):
