@@ -1,0 +1,90 @@
+"""geotypes: geometric relations between rigid bodies, checked by mypy and at run time.
+
+A relation (position, orientation, pose, velocities, twist, force, torque,
+wrench) is a generic class whose type parameters are the ``Literal`` names of
+its points, orientation frames and bodies; every operation checks the same
+semantic constraints statically (the mypy plugin ``geotypes_mypy``) and at run
+time, with the same message (De Laet et al., IEEE RAM 2013).
+
+This module is lazy: importing ``geotypes`` or ``geotypes.rules`` loads no numpy
+(the mypy plugin imports the rules on every run). The relation classes and
+``ROTATION_TOLERANCE`` are loaded on first access.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+from typing import Literal as Lit
+
+from geotypes._errors import SemanticError as SemanticError
+
+if TYPE_CHECKING:
+    from geotypes._relations import AngularVelocity as AngularVelocity
+    from geotypes._relations import AngularVelocityCoord as AngularVelocityCoord
+    from geotypes._relations import Force as Force
+    from geotypes._relations import ForceCoord as ForceCoord
+    from geotypes._relations import LinearVelocity as LinearVelocity
+    from geotypes._relations import LinearVelocityCoord as LinearVelocityCoord
+    from geotypes._relations import Orientation as Orientation
+    from geotypes._relations import OrientationCoord as OrientationCoord
+    from geotypes._relations import Pose as Pose
+    from geotypes._relations import PoseCoord as PoseCoord
+    from geotypes._relations import Position as Position
+    from geotypes._relations import PositionCoord as PositionCoord
+    from geotypes._relations import Torque as Torque
+    from geotypes._relations import TorqueCoord as TorqueCoord
+    from geotypes._relations import Twist as Twist
+    from geotypes._relations import TwistCoord as TwistCoord
+    from geotypes._relations import Wrench as Wrench
+    from geotypes._relations import WrenchCoord as WrenchCoord
+    from geotypes._validate import ROTATION_TOLERANCE as ROTATION_TOLERANCE
+
+__all__ = [
+    "ROTATION_TOLERANCE",
+    "AngularVelocity",
+    "AngularVelocityCoord",
+    "Force",
+    "ForceCoord",
+    "LinearVelocity",
+    "LinearVelocityCoord",
+    "Lit",
+    "Orientation",
+    "OrientationCoord",
+    "Pose",
+    "PoseCoord",
+    "Position",
+    "PositionCoord",
+    "SemanticError",
+    "Torque",
+    "TorqueCoord",
+    "Twist",
+    "TwistCoord",
+    "Wrench",
+    "WrenchCoord",
+]
+
+#: Where each lazily loaded name lives.
+_LAZY = {
+    "ROTATION_TOLERANCE": "geotypes._validate",
+    **{
+        name: "geotypes._relations"
+        for name in __all__
+        if name not in ("ROTATION_TOLERANCE", "Lit", "SemanticError")
+    },
+}
+
+
+def __getattr__(name: str) -> object:
+    """Load the numpy runtime on first access of a relation class (PEP 562)."""
+    module_name = _LAZY.get(name)
+    if module_name is None:
+        raise AttributeError(f"module 'geotypes' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(module_name), name)
+    globals()[name] = value  # later accesses skip __getattr__
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *__all__})

@@ -1,0 +1,99 @@
+"""Hints for a broken operation: which nearby call would fit the same operands.
+
+Stdlib only, so that the mypy plugin can reuse it: both callers describe the
+failing call by a function ``slot_of(operand, slot)`` giving the name in one
+slot of one operand (``"self"`` is the subject), or None when it is unknown
+(e.g. a plain ``str`` in mypy). A hint is given only when every constraint of
+the alternative is known to hold. Alternatives, all derived from the table:
+
+- another operation of the same class taking the same kinds of operands
+  (``change_reference_point`` for ``change_point``, ``compose`` for both);
+- the same operation with the subject and the argument swapped, when both are
+  of the same kind (``b.compose(a)`` for ``a.compose(b)``);
+- the same operation with the inverse of one argument (the argument of a change
+  is *new w.r.t. old* for a point, *old w.r.t. new* for a reference point).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from geotypes import rules
+
+__all__ = ["SlotOf", "fits", "hints"]
+
+#: ``slot_of(operand, slot)``: the name in ``slot`` of ``operand``, None if unknown.
+SlotOf = Callable[[str, str], "str | None"]
+
+
+def fits(operation: rules.Operation, slot_of: SlotOf) -> bool:
+    """Whether every constraint of ``operation`` is known to hold."""
+    for constraint in operation.constraints:
+        given = slot_of(*constraint.given)
+        if given is None or given != slot_of(*constraint.expected):
+            return False
+    return True
+
+
+def _role(operation: rules.Operation, operand: str) -> str:
+    if len(operation.relation_params) == 1 and not operation.classmethod:
+        return "the argument"
+    return f"argument {operand!r}"
+
+
+def _same_signature(a: rules.Operation, b: rules.Operation) -> bool:
+    return a.classmethod == b.classmethod and [p.kind for p in a.params] == [
+        p.kind for p in b.params
+    ]
+
+
+def _renamed(slot_of: SlotOf, mapping: dict[str, str]) -> SlotOf:
+    """``slot_of`` seen through a renaming of operands (operand of the alternative -> ours)."""
+    return lambda operand, slot: slot_of(mapping.get(operand, operand), slot)
+
+
+def _inverted(slot_of: SlotOf, operand: str, kind: str) -> SlotOf | None:
+    """``slot_of`` with ``operand`` replaced by its inverse, if its kind has one."""
+    inverse = rules.OPERATIONS.get((kind, "inverse"))
+    if inverse is None:
+        return None
+    source = dict(
+        zip(rules.RELATIONS[kind].slots, (s for _, s in inverse.result.slots), strict=True)
+    )
+
+    def inverted(op: str, slot: str) -> str | None:
+        return slot_of(op, source[slot]) if op == operand else slot_of(op, slot)
+
+    return inverted
+
+
+def hints(operation: rules.Operation, slot_of: SlotOf) -> list[str]:
+    """Alternatives to a call of ``operation`` that fit its operands, as short sentences."""
+    if fits(operation, slot_of):
+        return []
+    found: list[str] = []
+    alternatives = [
+        other
+        for other in rules.operations_of(operation.owner)
+        if other is not operation and _same_signature(operation, other)
+    ]
+    for other in alternatives:
+        mapping = dict(zip(other.operands, operation.operands, strict=True))
+        if fits(other, _renamed(slot_of, mapping)):
+            found.append(f"hint: these operands fit {other.label}")
+    params = operation.relation_params
+    if not operation.classmethod and len(params) == 1 and params[0].kind == operation.owner:
+        name = params[0].name
+        if fits(operation, _renamed(slot_of, {"self": name, name: "self"})):
+            found.append(
+                f"hint: these operands fit {operation.label} with the subject and the "
+                "argument swapped"
+            )
+    for param in params:
+        inverted = _inverted(slot_of, param.name, param.kind)
+        if inverted is not None and fits(operation, inverted):
+            found.append(
+                f"hint: these operands fit {operation.label} with the inverse of "
+                f"{_role(operation, param.name)}"
+            )
+    return found

@@ -1,0 +1,302 @@
+"""Pure numpy kernels: the maths of every operation, free of names.
+
+Each kernel is named by ``Operation.kernel`` in the rules table and takes the
+operands' numbers in the order of ``Operation.operands`` (the subject first,
+unless the operation is a class method), then any float parameters, and returns
+new numbers. No kernel writes into its inputs; a kernel may return a view of an
+input (the runtime never mutates numbers).
+
+Kernels accept stacks of relations (leading axes, ``...`` indexing) as well as
+single ones; single 3-vectors and matrices take fast paths (``ndarray.dot``
+and hand-written cross products), because ``np.matmul`` and ``np.cross`` carry
+a large fixed overhead on tiny arrays.
+
+Formulas: ``shared/design/semantics.md`` (De Laet et al., IEEE RAM 2013).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = [
+    "add",
+    "first_half",
+    "matmul_other_self",
+    "matmul_self_other",
+    "negate",
+    "pose_from_parts",
+    "pose_integrate",
+    "pose_inverse",
+    "pose_orientation",
+    "pose_position",
+    "pose_rotate_frame",
+    "pose_rotate_reference",
+    "pose_transform",
+    "pose_translate",
+    "power",
+    "rotate_pair",
+    "rotate_vector",
+    "second_half",
+    "stack_pair",
+    "torque_change_point",
+    "transpose",
+    "twist_change_point",
+    "velocity_change_point",
+    "wrench_change_point",
+]
+
+Array = NDArray[np.float64]
+
+
+# --------------------------------------------------------------------------
+# Helpers: fast paths for single relations, broadcasting paths for stacks.
+# --------------------------------------------------------------------------
+
+
+def _matmul(a: Array, b: Array) -> Array:
+    """``a @ b``; ``ndarray.dot`` for two single matrices (about twice as fast)."""
+    result: Array = a.dot(b) if a.ndim == 2 and b.ndim == 2 else np.matmul(a, b)
+    return result
+
+
+def _matvec(m: Array, v: Array) -> Array:
+    """``m v`` for a matrix and a vector, or for stacks of them."""
+    result: Array = m.dot(v) if m.ndim == 2 and v.ndim == 1 else np.matmul(m, v[..., None])[..., 0]
+    return result
+
+
+def _swap(m: Array) -> Array:
+    """The transpose of the last two axes."""
+    return m.T if m.ndim == 2 else np.swapaxes(m, -1, -2)
+
+
+def _cross(a: Array, b: Array) -> Array:
+    """``a x b`` of 3-vectors, written out (``np.cross`` costs ~20us per call)."""
+    if a.ndim == 1 and b.ndim == 1:
+        a0, a1, a2 = a.tolist()
+        b0, b1, b2 = b.tolist()
+        return np.array((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0))
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+
+
+def _pairs(x: Array) -> Array:
+    """A 6-vector [u; w] seen as the two rows of a (2, 3) array (a view)."""
+    return x.reshape(*x.shape[:-1], 2, 3)
+
+
+def _hat(w: Array) -> Array:
+    """The skew-symmetric matrix [w]x with [w]x p = w x p."""
+    zero = np.zeros_like(w[..., 0])
+    w0, w1, w2 = w[..., 0], w[..., 1], w[..., 2]
+    rows = (
+        np.stack((zero, -w2, w1), axis=-1),
+        np.stack((w2, zero, -w0), axis=-1),
+        np.stack((-w1, w0, zero), axis=-1),
+    )
+    return np.stack(rows, axis=-2)
+
+
+def _exp_so3(phi: Array) -> Array:
+    """The rotation matrix expm([phi]x) by Rodrigues' formula.
+
+    R = I + a K + b K^2 with K = [phi]x, a = sin(t)/t, b = (1 - cos(t))/t^2
+    = 2 sin^2(t/2)/t^2, t = |phi|. Both coefficients are written with
+    ``np.sinc`` (sin(x)/x, exact at 0 and accurate for tiny x), so the formula is
+    exact for every angle and stable for small ones.
+    """
+    theta = np.sqrt(np.sum(phi * phi, axis=-1))[..., None, None]
+    a = np.sinc(theta / np.pi)
+    b = 0.5 * np.sinc(theta / (2.0 * np.pi)) ** 2
+    k = _hat(phi)
+    result: Array = np.eye(3) + a * k + b * np.matmul(k, k)
+    return result
+
+
+# --------------------------------------------------------------------------
+# Vectors.
+# --------------------------------------------------------------------------
+
+
+def negate(x: Array) -> Array:
+    """-x: inverses of positions, velocities, twists, and action-reaction."""
+    return -x
+
+
+def add(x: Array, y: Array) -> Array:
+    """x + y: compositions and changes of point of positions and velocities."""
+    return x + y
+
+
+def rotate_vector(v: Array, r: Array) -> Array:
+    """ˢR_r v: a 3-vector expressed in [r] re-expressed in [s]."""
+    return _matvec(r, v)
+
+
+def rotate_pair(x: Array, r: Array) -> Array:
+    """[ˢR_r u; ˢR_r w]: both 3-vector halves of a twist or wrench re-expressed."""
+    rotated = _matmul(_pairs(x), _swap(r))  # each row u^T R^T = (R u)^T
+    return rotated.reshape(*rotated.shape[:-2], 6)
+
+
+def stack_pair(u: Array, w: Array) -> Array:
+    """[u; w]: a twist from (v, w), or a wrench from (f, t)."""
+    return np.concatenate((u, w), axis=-1)
+
+
+def first_half(x: Array) -> Array:
+    """u of [u; w]: the linear velocity of a twist, the force of a wrench."""
+    return x[..., :3]
+
+
+def second_half(x: Array) -> Array:
+    """w of [u; w]: the angular velocity of a twist, the torque of a wrench."""
+    return x[..., 3:]
+
+
+# --------------------------------------------------------------------------
+# Rotations.
+# --------------------------------------------------------------------------
+
+
+def transpose(r: Array) -> Array:
+    """Rᵀ = R⁻¹: the inverse orientation."""
+    return _swap(r)
+
+
+def matmul_other_self(m: Array, m_other: Array) -> Array:
+    """M_other M: compositions (ᶜR_a = ᶜR_b ᵇR_a, likewise for poses)."""
+    if m.ndim == 2 and m_other.ndim == 2:
+        product: Array = m_other.dot(m)
+    else:
+        product = np.matmul(m_other, m)
+    return product
+
+
+def matmul_self_other(m: Array, m_other: Array) -> Array:
+    """M M_other: change of orientation frame (ᵇR_a2 = ᵇR_a ᵃR_a2)."""
+    if m.ndim == 2 and m_other.ndim == 2:
+        product: Array = m.dot(m_other)
+    else:
+        product = np.matmul(m, m_other)
+    return product
+
+
+# --------------------------------------------------------------------------
+# Poses T = [R p; 0 1].
+# --------------------------------------------------------------------------
+
+
+def pose_inverse(t: Array) -> Array:
+    """T⁻¹ = [Rᵀ, -Rᵀ p; 0 1]."""
+    rt = _swap(t[..., :3, :3])
+    out: Array = np.empty_like(t)
+    out[..., :3, :3] = rt
+    out[..., :3, 3] = -_matvec(rt, t[..., :3, 3])
+    out[..., 3, :3] = 0.0
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def pose_translate(t: Array, p: Array) -> Array:
+    """[R, p + p_arg]: change of point or of reference point (p_arg in [b])."""
+    out: Array = t.copy()
+    out[..., :3, 3] += p
+    return out
+
+
+def pose_rotate_frame(t: Array, r: Array) -> Array:
+    """[R R_arg, p]: change of orientation frame."""
+    out: Array = t.copy()
+    out[..., :3, :3] = _matmul(t[..., :3, :3], r)
+    return out
+
+
+def pose_rotate_reference(t: Array, r: Array) -> Array:
+    """[R_arg R, R_arg p]: change of reference orientation frame."""
+    out: Array = t.copy()
+    out[..., :3, :] = _matmul(r, t[..., :3, :])
+    return out
+
+
+def pose_position(t: Array) -> Array:
+    """p of T."""
+    return t[..., :3, 3]
+
+
+def pose_orientation(t: Array) -> Array:
+    """R of T."""
+    return t[..., :3, :3]
+
+
+def pose_from_parts(p: Array, r: Array) -> Array:
+    """[R p; 0 1] from a position p and an orientation R."""
+    lead = np.broadcast_shapes(p.shape[:-1], r.shape[:-2])
+    out: Array = np.empty((*lead, 4, 4))
+    out[..., :3, :3] = r
+    out[..., :3, 3] = p
+    out[..., 3, :3] = 0.0
+    out[..., 3, 3] = 1.0
+    return out
+
+
+def pose_transform(t: Array, p: Array) -> Array:
+    """R p_arg + p: a position w.r.t. the pose's frame mapped to its reference frame."""
+    return _matvec(t[..., :3, :3], p) + t[..., :3, 3]
+
+
+def pose_integrate(t: Array, twist: Array, dt: float) -> Array:
+    """The pose after moving for ``dt`` along a constant twist.
+
+    ``twist`` is [v; w] of TwistCoord(e|C, D, [b]): the velocity v of the pose's
+    point e|C w.r.t. D and the angular velocity w of C w.r.t. D, both expressed
+    in the reference orientation frame [b]. Held constant in [b] (at the moving
+    point e), the motion solves dp/dt = v, dR/dt = [w]x R exactly:
+
+        p(dt) = p + v dt,    R(dt) = expm([w]x dt) R   (Rodrigues, stable near 0).
+
+    Integrating over dt and then over -dt returns the start pose.
+    """
+    out: Array = t.copy()
+    out[..., :3, 3] += twist[..., :3] * dt
+    out[..., :3, :3] = np.matmul(_exp_so3(twist[..., 3:] * dt), t[..., :3, :3])
+    return out
+
+
+# --------------------------------------------------------------------------
+# Changes of point of velocities and forces.
+# --------------------------------------------------------------------------
+
+
+def velocity_change_point(v: Array, p: Array, w: Array) -> Array:
+    """v_e2 = v_e + w x p, with p the position of e2 w.r.t. e (same body)."""
+    return v + _cross(w, p)
+
+
+def twist_change_point(x: Array, p: Array) -> Array:
+    """[v + w x p; w]: the twist at e2, with p the position of e2 w.r.t. e."""
+    out: Array = x.copy()
+    out[..., :3] += _cross(x[..., 3:], p)
+    return out
+
+
+def torque_change_point(t: Array, p: Array, f: Array) -> Array:
+    """t_e2 = t_e - p x f, with p the position of e2 w.r.t. e."""
+    return t - _cross(p, f)
+
+
+def wrench_change_point(x: Array, p: Array) -> Array:
+    """[f; t - p x f]: the wrench about e2, with p the position of e2 w.r.t. e."""
+    out: Array = x.copy()
+    out[..., 3:] -= _cross(p, x[..., :3])
+    return out
+
+
+def power(twist: Array, wrench: Array) -> Array:
+    """vᵀf + wᵀt: the power of a wrench on a twist at the same point and frame."""
+    if twist.ndim == 1 and wrench.ndim == 1:
+        return np.asarray(twist.dot(wrench))
+    result: Array = np.sum(twist * wrench, axis=-1)
+    return result

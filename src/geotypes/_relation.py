@@ -1,0 +1,310 @@
+"""The base classes of every relation, and the one operation mechanism.
+
+A relation is its names (one per slot of its row in the rules table, in slot
+order) and, for a coordinate relation, its numbers: a private float64 copy
+that nobody can write to. Instances are immutable.
+
+Operations are not written by hand: ``install_operations`` compiles every row
+of ``rules.operations_of(cls)`` into a method (or class method) that checks the
+kinds of its arguments, checks the constraints in table order (the first broken
+one raises ``SemanticError`` with the table's message and code), takes the
+result's names from ``Result.slots`` and, for a coordinate operation, runs the
+kernel ``_kernels.<Operation.kernel>``. Each method is generated once as plain
+Python source (as ``dataclasses`` does) so that a call costs a few attribute
+reads and comparisons on top of the kernel; results of valid operands are built
+without validating their numbers again.
+"""
+
+from __future__ import annotations
+
+import sys
+import types
+from collections.abc import Callable, Mapping
+from typing import Any, ClassVar, Final, NoReturn
+
+import numpy as np
+from numpy.typing import DTypeLike, NDArray
+
+from geotypes import _hints, _kernels, _validate, rules
+from geotypes._errors import SemanticError
+
+__all__ = ["CoordRelation", "Relation", "install_operations"]
+
+
+class Relation:
+    """A relation between rigid bodies: its names, one per slot, in the paper's order."""
+
+    __slots__ = ("_names",)
+
+    _row: ClassVar[rules.Relation]
+    _names: tuple[str, ...]
+
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        row = rules.RELATIONS.get(cls.__name__)
+        if row is None:  # an abstract base such as CoordRelation
+            return
+        cls._row = row
+        for index, slot in enumerate(row.slots):
+            setattr(cls, slot, _slot_property(index, slot))
+        cls.__init__ = _compile_init(row)  # type: ignore[method-assign]  # generated from the row
+
+    def __class_getitem__(cls, params: object) -> types.GenericAlias:
+        """``PositionCoord[Lit["e"], ...]`` works at run time too (for annotations)."""
+        return types.GenericAlias(cls, params)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """All names, in slot order (the order of the constructor and type parameters)."""
+        return self._names
+
+    def __setattr__(self, name: str, value: object) -> NoReturn:
+        raise AttributeError(f"{type(self).__name__} is immutable: cannot set {name!r}")
+
+    def __delattr__(self, name: str) -> NoReturn:
+        raise AttributeError(f"{type(self).__name__} is immutable: cannot delete {name!r}")
+
+    def __copy__(self) -> Relation:
+        return self
+
+    def __deepcopy__(self, memo: object) -> Relation:
+        return self
+
+    def __reduce__(self) -> tuple[object, tuple[object, ...]]:
+        return type(self), self._names
+
+    def __repr__(self) -> str:
+        return f"{type(self).__name__}({', '.join(map(repr, self._names))})"
+
+
+class CoordRelation(Relation):
+    """A relation with numbers, expressed in its coordinate frame (the last slot)."""
+
+    __slots__ = ("_numbers",)
+
+    _numbers: NDArray[np.float64]
+
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> NDArray[Any]:
+        """The numbers: a read-only view, or a writable array when a copy is asked for."""
+        numbers = self._numbers
+        if numbers.flags.writeable:  # a result, exposed for the first time
+            numbers.flags.writeable = False
+        if copy or (dtype is not None and np.dtype(dtype) != numbers.dtype):
+            if copy is False:
+                raise ValueError(
+                    f"{type(self).__name__}: the numbers cannot change dtype without a copy"
+                )
+            converted: NDArray[Any] = numbers.astype(np.float64 if dtype is None else dtype)
+            return converted
+        view: NDArray[Any] = numbers.view()
+        return view
+
+    def __reduce__(self) -> tuple[object, tuple[object, ...]]:
+        return type(self), (*self._names, np.array(self._numbers))
+
+    def __repr__(self) -> str:
+        names = ", ".join(map(repr, self._names))
+        return f"{type(self).__name__}({names}, {self._numbers.tolist()!r})"
+
+
+# --------------------------------------------------------------------------
+# Construction.
+# --------------------------------------------------------------------------
+
+_new: Final = object.__new__
+_set_names: Final[Callable[[object, object], None]] = Relation.__dict__["_names"].__set__
+_set_numbers: Final[Callable[[object, object], None]] = CoordRelation.__dict__["_numbers"].__set__
+
+
+def _slot_property(index: int, slot: str) -> property:
+    def get(self: Relation) -> str:
+        return self._names[index]
+
+    return property(get, doc=f"The {rules.SLOT_LABELS[slot]} (a name).")
+
+
+def _init(self: Relation, names: tuple[object, ...]) -> None:
+    """Check the names and the pinned coordinate frame, and store the names."""
+    row = self._row
+    checked = _validate.check_names(row, names)
+    pinned = row.pinned_constraint
+    if pinned is not None:
+        got = checked[row.slots.index(pinned.given[1])]
+        want = checked[row.slots.index(pinned.expected[1])]
+        if got != want:
+            raise SemanticError(
+                rules.format_violation(None, row.name, pinned, rules.quote(want), rules.quote(got)),
+                code=pinned.family,
+                operation=row.name,
+                expected=want,
+                given=got,
+            )
+    _set_names(self, checked)
+
+
+def _init_coord(self: CoordRelation, names: tuple[object, ...], numbers: object) -> None:
+    _init(self, names)
+    _set_numbers(self, _validate.check_numbers(self._row, numbers))
+
+
+def _join_components(row: rules.Relation, numbers: object, parts: dict[str, object]) -> object:
+    """The 6-vector of a twist or wrench from ``numbers`` or from its two 3-vector parts."""
+    given = [name for name, part in parts.items() if part is not None]
+    first, second = row.components
+    if numbers is not None and not given:
+        return numbers
+    if numbers is None and len(given) == 2:
+        halves = [
+            _validate.check_array(row.name, name, (3,), parts[name]) for name in row.components
+        ]
+        return np.concatenate(halves)
+    raise TypeError(
+        f"{row.name}: give either numbers (a 6-vector [{first}; {second}]) or both "
+        f"{first}= and {second}= (3-vectors), not {' and '.join(given) or 'neither'}"
+        + (" with numbers" if numbers is not None else "")
+    )
+
+
+def _compile_init(row: rules.Relation) -> Callable[..., None]:
+    """An ``__init__`` whose parameters are the slot names (then ``numbers``)."""
+    names = ", ".join(row.slots)
+    if not row.coordinate:
+        source = f"def __init__(self, {names}):\n    _init(self, ({names},))\n"
+    elif not row.components:
+        source = (
+            f"def __init__(self, {names}, numbers):\n    _init_coord(self, ({names},), numbers)\n"
+        )
+    else:
+        first, second = row.components
+        source = (
+            f"def __init__(self, {names}, numbers=None, *, {first}=None, {second}=None):\n"
+            f"    _init_coord(self, ({names},), _join_components(\n"
+            f"        _row, numbers, {{{first!r}: {first}, {second!r}: {second}}}))\n"
+        )
+    init = _exec(
+        source,
+        "__init__",
+        {
+            "_init": _init,
+            "_init_coord": _init_coord,
+            "_join_components": _join_components,
+            "_row": row,
+        },
+    )
+    init.__qualname__ = f"{row.name}.__init__"
+    init.__doc__ = f"The {row.summary}." + (f" Numbers: {row.numbers}." if row.numbers else "")
+    return init
+
+
+# --------------------------------------------------------------------------
+# Operations.
+# --------------------------------------------------------------------------
+
+
+def _kind_error(op: rules.Operation, operand: str, arg: object) -> NoReturn:
+    raise SemanticError(
+        rules.format_kind_error(op, operand, type(arg).__name__),
+        code="geo-kind",
+        operation=op.label,
+    )
+
+
+def _violation(op: rules.Operation, index: int, names: tuple[tuple[str, ...], ...]) -> NoReturn:
+    """Raise the error of the broken constraint ``op.constraints[index]``."""
+    by_operand = dict(zip(op.operands, names, strict=True))
+
+    def slot_of(operand: str, slot: str) -> str:
+        return by_operand[operand][rules.RELATIONS[op.operand_kind(operand)].slots.index(slot)]
+
+    constraint = op.constraints[index]
+    want, got = slot_of(*constraint.expected), slot_of(*constraint.given)
+    error = SemanticError(
+        rules.format_violation(op, op.owner, constraint, rules.quote(want), rules.quote(got)),
+        code=constraint.family,
+        operation=op.label,
+        expected=want,
+        given=got,
+    )
+    if sys.version_info >= (3, 11):
+        for hint in _hints.hints(op, slot_of):
+            error.add_note(hint)
+    raise error
+
+
+def _compile_operation(
+    op: rules.Operation, classes: Mapping[str, type[Relation]]
+) -> Callable[..., object]:
+    """The method of one row of the table, as generated Python source."""
+    namespace: dict[str, object] = {
+        "_op": op,
+        "_new": _new,
+        "_set_names": _set_names,
+        "_set_numbers": _set_numbers,
+        "_kind_error": _kind_error,
+        "_violation": _violation,
+        "_check_real": _validate.check_real,
+    }
+    first = "cls" if op.classmethod else "self"
+    lines = [f"def {op.name}({', '.join([first, *(p.name for p in op.params)])}):"]
+    for param in op.params:
+        if param.is_relation:
+            namespace[f"_K_{param.name}"] = classes[param.kind]
+            lines.append(
+                f"    if not isinstance({param.name}, _K_{param.name}): "
+                f"_kind_error(_op, {param.name!r}, {param.name})"
+            )
+        else:
+            lines.append(f"    {param.name} = _check_real(_op.label, {param.name!r}, {param.name})")
+
+    def ref(operand: str, slot: str) -> str:
+        index = rules.RELATIONS[op.operand_kind(operand)].slots.index(slot)
+        return f"{operand}._names[{index}]"
+
+    all_names = "(" + "".join(f"{operand}._names, " for operand in op.operands) + ")"
+    for index, constraint in enumerate(op.constraints):
+        lines.append(
+            f"    if {ref(*constraint.given)} != {ref(*constraint.expected)}: "
+            f"_violation(_op, {index}, {all_names})"
+        )
+    if op.kernel is not None:
+        namespace["_kernel"] = getattr(_kernels, op.kernel)
+        args = [f"{operand}._numbers" for operand in op.operands]
+        args += [p.name for p in op.params if not p.is_relation]
+        numbers = f"_kernel({', '.join(args)})"
+    if op.result.kind == "float":
+        lines.append(f"    return float({numbers})")
+    else:
+        namespace["_R"] = classes[op.result.kind]
+        lines.append("    result = _new(_R)")
+        result_names = "".join(ref(*slot) + ", " for slot in op.result.slots)
+        lines.append(f"    _set_names(result, ({result_names}))")
+        if op.kernel is not None:
+            lines.append(f"    _set_numbers(result, {numbers})")
+        lines.append("    return result")
+    method = _exec("\n".join(lines) + "\n", op.name, namespace)
+    method.__qualname__ = op.label
+    method.__doc__ = _operation_doc(op)
+    return method
+
+
+def _operation_doc(op: rules.Operation) -> str:
+    constraints = "; ".join(f"{'.'.join(c.given)} = {'.'.join(c.expected)}" for c in op.constraints)
+    if not constraints:
+        return op.doc
+    return f"{op.doc}\n\nConstraints (checked in this order): {constraints}."
+
+
+def _exec(source: str, name: str, namespace: dict[str, object]) -> Callable[..., Any]:
+    code = compile(source, f"<geotypes generated {name}>", "exec")
+    exec(code, namespace)  # generated from the rules table, no user input
+    function: Callable[..., Any] = namespace.pop(name)  # type: ignore[assignment]
+    function.__module__ = "geotypes._relations"
+    return function
+
+
+def install_operations(classes: Mapping[str, type[Relation]]) -> None:
+    """Give every class of ``classes`` (by name) the operations of its table row."""
+    for name, cls in classes.items():
+        for op in rules.operations_of(name):
+            method = _compile_operation(op, classes)
+            setattr(cls, op.name, classmethod(method) if op.classmethod else method)
