@@ -290,7 +290,7 @@ def render_stub() -> str:
         set(re.findall(r"\b_[A-Z][A-Za-z]*\b", text))
         - {*(class_var(s) for s in slots), *(literal_var(s) for s in slots)}
     )
-    exports = sorted(["Lit", "SemanticError", *(r.name for r in classes)])
+    exports = sorted(["Lit", "ROTATION_TOLERANCE", "SemanticError", *(r.name for r in classes)])
     head = [
         '"""The typed interface of geotypes.',
         "",
@@ -298,7 +298,7 @@ def render_stub() -> str:
         "``python tools/generate.py`` after changing the rules table.",
         '"""',
         "",
-        "from typing import Generic, TypeVar, overload",
+        "from typing import Final, Generic, TypeVar, overload",
         "from typing import Literal as Lit",
         "",
         "import numpy as np",
@@ -308,6 +308,9 @@ def render_stub() -> str:
         "__all__ = [",
         *(f'    "{name}",' for name in exports),
         "]",
+        "",
+        "#: How far from orthonormal (with det +1) a rotation matrix may be.",
+        "ROTATION_TOLERANCE: Final[float]",
         "",
         "# One invariant TypeVar per slot: the class type parameters.",
         *(f'{class_var(s)} = TypeVar("{class_var(s)}", bound=str)' for s in slots),
