@@ -384,7 +384,7 @@ def _op(
                 ),
                 Result(
                     semantic_of.get(coordinate.result.kind, coordinate.result.kind),
-                    tuple(s for s in coordinate.result.slots if s[1] != "coord_frame"),
+                    _without_coordinate_frame(coordinate.result),
                 ),
                 None,
                 doc,
@@ -392,6 +392,14 @@ def _op(
             )
         )
     return rows
+
+
+def _without_coordinate_frame(result: Result) -> tuple[Ref, ...]:
+    """A result's slots minus the one that fills its coordinate frame."""
+    if result.kind not in RELATIONS or not RELATIONS[result.kind].coordinate:
+        return result.slots
+    position = RELATIONS[result.kind].slots.index("coord_frame")
+    return result.slots[:position] + result.slots[position + 1 :]
 
 
 def _self_slots(relation: str, **overrides: str) -> str:

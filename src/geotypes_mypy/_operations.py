@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from mypy.maptype import map_instance_to_supertype
 from mypy.nodes import Context, Expression
-from mypy.plugin import MethodContext, MethodSigContext
+from mypy.plugin import AttributeContext, MethodContext, MethodSigContext
 from mypy.subtypes import is_same_type
 from mypy.typeops import make_simplified_union
 from mypy.types import (
@@ -270,16 +270,32 @@ def _result_type(op: Operation, views: dict[str, View], ctx: MethodContext) -> T
     return ctx.api.named_generic_type(f"{PACKAGE}.{op.result.kind}", args)
 
 
-def loosen_signature(op: Operation, ctx: MethodSigContext) -> CallableType:
-    """The signature hook: relation parameters (and an unbound ``self``) become Any."""
+def loosen(op: Operation, signature: CallableType) -> CallableType:
+    """The signature with relation parameters (and an unbound ``self``) as Any."""
     relation_params = {p.name for p in op.relation_params} | {"self"}
-    signature = ctx.default_signature
     loose = AnyType(TypeOfAny.special_form)
     arg_types = [
         loose if name in relation_params else typ
         for name, typ in zip(signature.arg_names, signature.arg_types)
     ]
     return signature.copy_modified(arg_types=arg_types)
+
+
+def loosen_signature(op: Operation, ctx: MethodSigContext) -> CallableType:
+    """The signature hook of a method call: mypy's own generic check steps aside."""
+    return loosen(op, ctx.default_signature)
+
+
+def loosen_class_attribute(op: Operation, ctx: AttributeContext) -> Type:
+    """A class method read from its class (``PoseCoord.from_position_orientation``).
+
+    mypy gives class-method calls no signature hook, so the callable is
+    loosened where it is read; the method hook then checks the call.
+    """
+    callee = get_proper_type(ctx.default_attr_type)
+    if isinstance(callee, CallableType):
+        return loosen(op, callee)
+    return ctx.default_attr_type
 
 
 MethodHook = Callable[[MethodContext], Type]

@@ -13,22 +13,28 @@ from typing import Any, TypeVar
 
 from mypy.nodes import TypeInfo
 from mypy.plugin import (
+    AttributeContext,
     FunctionContext,
     MethodContext,
     MethodSigContext,
     Plugin,
     ReportConfigContext,
 )
-from mypy.types import CallableType, Type
+from mypy.types import CallableType, Instance, Type, get_proper_type
 
 from geotypes.rules import OPERATIONS, RELATIONS, TABLE_HASH, Operation, Relation
 from geotypes_mypy._codes import PLUGIN
 from geotypes_mypy._construct import constructed
-from geotypes_mypy._operations import PACKAGE, loosen_signature, operation_result
+from geotypes_mypy._operations import (
+    PACKAGE,
+    loosen_class_attribute,
+    loosen_signature,
+    operation_result,
+)
 
 __version__ = "0.1.0"
 
-_Ctx = TypeVar("_Ctx", FunctionContext, MethodContext, MethodSigContext)
+_Ctx = TypeVar("_Ctx", FunctionContext, MethodContext, MethodSigContext, AttributeContext)
 _R = TypeVar("_R")
 
 #: Class methods that construct a relation from names (not operations of the table).
@@ -64,6 +70,16 @@ def _default_return(ctx: FunctionContext | MethodContext) -> Type:
 
 def _default_signature(ctx: MethodSigContext) -> CallableType:
     return ctx.default_signature
+
+
+def _default_attribute(ctx: AttributeContext) -> Type:
+    return ctx.default_attr_type
+
+
+def _returns_ours(ctx: MethodContext) -> bool:
+    """The call returns a geotypes relation (guards the short ``name of Class`` form)."""
+    default = get_proper_type(ctx.default_return_type)
+    return isinstance(default, Instance) and default.type.module_name == PACKAGE
 
 
 class GeotypesPlugin(Plugin):
@@ -114,7 +130,19 @@ class GeotypesPlugin(Plugin):
             functools.partial(loosen_signature, op), _default_signature, op.label
         )
 
+    def get_class_attribute_hook(
+        self, fullname: str
+    ) -> Callable[[AttributeContext], Type] | None:
+        op = self._operation(fullname)
+        if op is None or not op.classmethod:
+            return None
+        return _guarded(
+            functools.partial(loosen_class_attribute, op), _default_attribute, op.label
+        )
+
     def get_method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
+        if " of " in fullname:  # a class method called on its class: "method of Class"
+            return self._class_method_hook(*fullname.split(" of ", 1))
         op = self._operation(fullname)
         if op is not None:
             return _guarded(functools.partial(operation_result, op), _default_return, op.label)
@@ -126,6 +154,24 @@ class GeotypesPlugin(Plugin):
                     _constructor(RELATIONS[relation]), _default_return, f"{relation}.{method}"
                 )
         return None
+
+    def _class_method_hook(
+        self, method: str, relation: str
+    ) -> Callable[[MethodContext], Type] | None:
+        if relation not in RELATIONS:
+            return None
+        op = OPERATIONS.get((relation, method))
+        if op is not None and op.classmethod:
+            check: Callable[[MethodContext], Type] = functools.partial(operation_result, op)
+        elif method in CONSTRUCTOR_METHODS:
+            check = _constructor(RELATIONS[relation])
+        else:
+            return None
+
+        def hook(ctx: MethodContext) -> Type:
+            return check(ctx) if _returns_ours(ctx) else ctx.default_return_type
+
+        return _guarded(hook, _default_return, f"{relation}.{method}")
 
     def report_config_data(self, ctx: ReportConfigContext) -> Any:
         """The table's fingerprint: editing the rules invalidates mypy's cache."""

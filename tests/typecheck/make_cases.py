@@ -1,0 +1,212 @@
+"""Write the generated type-check cases: one file per operation, from tests/oracle.py.
+
+Each file holds a ``correct`` function whose call is revealed with its exact
+type, and one ``broken_*`` function per constraint, each breaking that
+constraint alone, with the expected diagnostic on the comment line above the
+offending call. The oracle is the contract transcribed in the paper's notation;
+it does not read ``geotypes.rules``.
+
+Run ``python tests/typecheck/make_cases.py`` to rewrite, ``--check`` to verify.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+import oracle  # noqa: E402
+
+CASES = HERE / "cases" / "generated"
+
+NUMBERS = {
+    "PositionCoord": "[0.1, 0.2, 0.3]",
+    "OrientationCoord": "[[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]",
+    "PoseCoord": (
+        "[[0.0, -1.0, 0.0, 0.1], [1.0, 0.0, 0.0, 0.2], [0.0, 0.0, 1.0, 0.3], "
+        "[0.0, 0.0, 0.0, 1.0]]"
+    ),
+    "LinearVelocityCoord": "[0.4, 0.5, 0.6]",
+    "AngularVelocityCoord": "[0.7, 0.8, 0.9]",
+    "TwistCoord": "[0.1, 0.2, 0.3, 0.4, 0.5, 0.6]",
+    "ForceCoord": "[1.0, 2.0, 3.0]",
+    "TorqueCoord": "[0.3, 0.2, 0.1]",
+    "WrenchCoord": "[1.0, 2.0, 3.0, 0.3, 0.2, 0.1]",
+}
+
+FRESH = {"point": "q", "body": "Q", "orientation_frame": "w", "coord": "w"}
+
+
+def snake(name: str) -> str:
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
+
+
+def literal_type(kind: str, names: tuple[str, ...]) -> str:
+    args = ", ".join(f"Literal['{n}']" for n in names)
+    return f"geotypes.{kind}[{args}]"
+
+
+def construct(kind: str, names: tuple[str, ...]) -> str:
+    args = ", ".join(f'"{n}"' for n in names)
+    if kind.endswith("Coord"):
+        args += ", " + NUMBERS[kind]
+    return f"{kind}({args})"
+
+
+def _fresh(row: oracle.Row, slot: str) -> str:
+    used = {lt for _, p in row.args for lt in p.letters}
+    if row.subject is not None:
+        used |= set(row.subject.letters)
+    kind = "coord" if slot == "coord_frame" else slot.removeprefix("ref_")
+    base = FRESH[kind]
+    while base in used:
+        base += base[0]
+    return base
+
+
+def _names(row: oracle.Row) -> dict[str, tuple[str, ...]]:
+    names = {name: pattern.letters for name, pattern in row.args}
+    if row.subject is not None:
+        names["self"] = row.subject.letters
+    return names
+
+
+def _violations(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[oracle.Expected]:
+    roles = oracle._roles(row)
+    kinds = {name: p.kind for name, p in row.args}
+    if row.subject is not None:
+        kinds["self"] = row.subject.kind
+    found = []
+    for (g_op, g_slot), (e_op, e_slot) in oracle.constraints(row):
+        given = names[g_op][oracle.SLOTS[kinds[g_op]].index(g_slot)]
+        expected = names[e_op][oracle.SLOTS[kinds[e_op]].index(e_slot)]
+        if given != expected:
+            found.append(
+                oracle.Expected(
+                    oracle.code_of(g_slot, e_slot), g_slot, roles[g_op], e_slot,
+                    roles[e_op], expected, given,
+                )
+            )
+    return found
+
+
+def _fits(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> bool:
+    return not _violations(row, names)
+
+
+def _suggestions(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[str]:
+    """The notes for a broken call: other one-argument operations the operands fit."""
+    if row.subject is None or len(row.args) != 1:
+        return []
+    (arg_name, arg_pattern), = row.args
+    notes = []
+    for other in oracle.ROWS:
+        if other.owner != row.owner or other is row or other.subject is None:
+            continue
+        if len(other.args) != 1 or other.args[0][1].kind != arg_pattern.kind:
+            continue
+        renamed = {"self": names["self"], other.args[0][0]: names[arg_name]}
+        if _fits(other, renamed):
+            notes.append(
+                f"the argument fits {other.owner}.{other.name} instead: did you mean "
+                f".{other.name}(...)?"
+            )
+    if arg_pattern.kind == row.owner and _fits(
+        row, {"self": names[arg_name], arg_name: names["self"]}
+    ):
+        notes.append(
+            f"the subject and the argument fit {row.owner}.{row.name} the other way round: "
+            f"did you mean argument.{row.name}(subject)?"
+        )
+    return notes
+
+
+def _call(row: oracle.Row) -> str:
+    args = [name for name, _ in row.args] + ["0.5" for _ in row.extra]
+    target = "subject" if row.subject is not None else row.owner
+    return f"{target}.{row.name}({', '.join(args)})"
+
+
+def _setup(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[str]:
+    lines = []
+    if row.subject is not None:
+        lines.append(f"    subject = {construct(row.subject.kind, names['self'])}")
+    for name, pattern in row.args:
+        lines.append(f"    {name} = {construct(pattern.kind, names[name])}")
+    return lines
+
+
+def case_file(row: oracle.Row) -> str:
+    label = f"{row.owner}.{row.name}"
+    kinds = {row.owner} | {p.kind for _, p in row.args}
+    if row.result is not None:
+        kinds.add(row.result.kind)
+    out = [
+        f'"""{label}: generated by tests/typecheck/make_cases.py from tests/oracle.py."""',
+        "",
+        "from typing_extensions import reveal_type",
+        "",
+        f"from geotypes import {', '.join(sorted(kinds))}",
+        "",
+        "",
+        "def correct() -> None:",
+    ]
+    names = _names(row)
+    out += _setup(row, names)
+    if row.result is None:
+        revealed = "float"
+    else:
+        revealed = literal_type(row.result.kind, row.result.letters)
+    out.append(f'    # N: Revealed type is "{revealed}"')
+    out.append(f"    reveal_type({_call(row)})")
+    kinds_of = {name: p.kind for name, p in row.args}
+    for (g_op, g_slot), _ in oracle.constraints(row):
+        kind = kinds_of[g_op]
+        slots = oracle.SLOTS[kind]
+        broken = list(names[g_op])
+        fresh = _fresh(row, g_slot)
+        broken[slots.index(g_slot)] = fresh
+        if kind in oracle.PINNED and g_slot in ("coord_frame", "ref_orientation_frame"):
+            broken[slots.index("coord_frame")] = fresh
+            broken[slots.index("ref_orientation_frame")] = fresh
+        changed = dict(names)
+        changed[g_op] = tuple(broken)
+        out += ["", "", f"def broken_{g_op}_{g_slot}() -> None:"]
+        out += _setup(row, changed)
+        for expected in _violations(row, changed):
+            out.append(f"    # E[{expected.code}]: {expected.message(label)}")
+        for note in _suggestions(row, changed):
+            out.append(f"    # N: {note}")
+        out.append(f"    {_call(row)}")
+    return "\n".join(out) + "\n"
+
+
+def expected_files() -> dict[Path, str]:
+    return {
+        CASES / f"{snake(row.owner)}__{row.name}.py": case_file(row) for row in oracle.ROWS
+    }
+
+
+def main(argv: list[str]) -> int:
+    files = expected_files()
+    if "--check" in argv:
+        stale = [p for p, text in files.items() if not p.exists() or p.read_text() != text]
+        extra = [p for p in CASES.glob("*.py") if p not in files]
+        for path in stale + extra:
+            print(f"out of date: {path}")
+        return 1 if stale or extra else 0
+    CASES.mkdir(parents=True, exist_ok=True)
+    for path in CASES.glob("*.py"):
+        if path not in files:
+            path.unlink()
+    for path, text in files.items():
+        path.write_text(text)
+    print(f"wrote {len(files)} case files to {CASES}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
