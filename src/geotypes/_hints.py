@@ -38,7 +38,7 @@ def fits(operation: rules.Operation, slot_of: SlotOf) -> bool:
 def _role(operation: rules.Operation, operand: str) -> str:
     if len(operation.relation_params) == 1 and not operation.classmethod:
         return "the argument"
-    return f"argument {operand!r}"
+    return f"the argument {operand!r}"
 
 
 def _same_signature(a: rules.Operation, b: rules.Operation) -> bool:
