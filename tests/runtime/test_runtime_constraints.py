@@ -113,7 +113,7 @@ def test_the_seed_papers_change_point_example() -> None:
                 OrientationCoord("a", "C", "b", "X", "b", I3),
             ),
             "PoseCoord.from_position_orientation: the reference body of the argument 'orientation' "
-            "must equal the reference body of the argument 'position' (expected \"D\", given \"X\")",
+            'must equal the reference body of the argument \'position\' (expected "D", given "X")',
             "geo-body",
         ),
         (
@@ -124,7 +124,7 @@ def test_the_seed_papers_change_point_example() -> None:
         ),
     ],
 )
-def test_messages_in_the_contracts_words(call_it, message: str, code: str) -> None:  # noqa: ANN001
+def test_messages_in_the_contracts_words(call_it, message: str, code: str) -> None:
     with pytest.raises(SemanticError) as info:
         call_it()
     assert str(info.value) == message
@@ -163,7 +163,10 @@ def test_kind_error_in_words() -> None:
     p = PositionCoord("e", "C", "f", "D", "r", [1, 2, 3])
     with pytest.raises(SemanticError) as info:
         p.compose(Position("f", "D", "g", "E"))
-    assert str(info.value) == "PositionCoord.compose: the argument must be a PositionCoord, given Position"
+    assert (
+        str(info.value)
+        == "PositionCoord.compose: the argument must be a PositionCoord, given Position"
+    )
 
 
 # --------------------------------------------------------------- pinned frames
@@ -226,8 +229,9 @@ def test_hint_inverse_argument() -> None:
     backwards = PositionCoord("e", "C", "e2", "C", "r", [0, 0, 1])  # e w.r.t. e2, not e2 w.r.t. e
     with pytest.raises(SemanticError) as info:
         p.change_point(backwards)
-    assert "hint: these operands fit PositionCoord.change_point with the inverse of the argument" in (
-        notes(info.value)
+    assert (
+        "hint: these operands fit PositionCoord.change_point with the inverse of the argument"
+        in (notes(info.value))
     )
 
 
