@@ -11,7 +11,15 @@ from __future__ import annotations
 
 from mypy.nodes import Context, Expression
 from mypy.plugin import FunctionContext, MethodContext
-from mypy.types import Instance, LiteralType, Type, UnionType, get_proper_type
+from mypy.types import (
+    AnyType,
+    Instance,
+    LiteralType,
+    Type,
+    TypeOfAny,
+    UnionType,
+    get_proper_type,
+)
 
 from geotypes.rules import Relation, format_name_error, format_violation
 from geotypes_mypy._codes import ERROR_CODES, NAME
@@ -31,9 +39,10 @@ def _slot_type(typ: Type) -> Type | None:
 def constructed(relation: Relation, ctx: FunctionContext | MethodContext) -> Type:
     """The constructor hook: literal type parameters, pinned frame and name checks."""
     default = get_proper_type(ctx.default_return_type)
-    if not isinstance(default, Instance) or len(default.args) != len(relation.slots):
-        return ctx.default_return_type
-    args = list(default.args)
+    if isinstance(default, Instance) and len(default.args) == len(relation.slots):
+        args = list(default.args)
+    else:  # an Any argument made the overloads ambiguous: rebuild from the names
+        args = [AnyType(TypeOfAny.special_form) for _ in relation.slots]
     given: dict[str, tuple[Type, Expression]] = {}
     for index, name in enumerate(ctx.callee_arg_names):
         if name in relation.slots and index < len(ctx.arg_types) and ctx.arg_types[index]:
@@ -44,6 +53,8 @@ def constructed(relation: Relation, ctx: FunctionContext | MethodContext) -> Typ
         typ, expr = given[slot]
         literal = _slot_type(typ)
         if literal is None:
+            # plain str, Any, a type variable: kept as given, whichever overload matched
+            args[position] = literal_of(typ)
             continue
         args[position] = literal
         names = names_of(literal)
@@ -69,4 +80,6 @@ def constructed(relation: Relation, ctx: FunctionContext | MethodContext) -> Typ
                 context,
                 code=ERROR_CODES[constraint.family],
             )
-    return default.copy_modified(args=args)
+    if isinstance(default, Instance):
+        return default.copy_modified(args=args)
+    return ctx.api.named_generic_type(f"geotypes.{relation.name}", args)

@@ -13,8 +13,9 @@ import itertools
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
+from mypy.checker import TypeChecker
 from mypy.maptype import map_instance_to_supertype
-from mypy.nodes import Context, Expression
+from mypy.nodes import CallExpr, Context, Expression
 from mypy.plugin import AttributeContext, MethodContext, MethodSigContext
 from mypy.subtypes import is_same_type
 from mypy.typeops import make_simplified_union
@@ -22,6 +23,7 @@ from mypy.types import (
     AnyType,
     CallableType,
     Instance,
+    Overloaded,
     ProperType,
     Type,
     TypeOfAny,
@@ -84,7 +86,7 @@ def _relation_views(typ: Type, kind: str) -> list[View]:
                 slots = RELATIONS[kind].slots
                 if len(mapped.args) != len(slots):
                     return [View.unknown(kind, AnyType(TypeOfAny.from_error))]
-                return [View(dict(zip(slots, (names_of(a) for a in mapped.args))))]
+                return [View(dict(zip(slots, (names_of(a) for a in mapped.args), strict=False)))]
         raise KindMismatch(proper.type.name)
     raise KindMismatch(_shown_type(proper))
 
@@ -187,12 +189,14 @@ def _combinations(per_operand: dict[str, list[View]]) -> list[dict[str, View]]:
         count *= len(views)
     if count > MAX_COMBINATIONS:
         return []
-    return [dict(zip(keys, combo)) for combo in itertools.product(*per_operand.values())]
+    return [dict(zip(keys, combo, strict=False)) for combo in itertools.product(*per_operand.values())]
 
 
 def operation_result(op: Operation, ctx: MethodContext) -> Type:
     """The method hook: check the call, report what is broken, return the result type."""
     site = CallSite(op, ctx)
+    if _arity_broken(ctx):  # mypy reports it; the operands are not what they seem
+        return AnyType(TypeOfAny.from_error)
     per_operand: dict[str, list[View]] = {}
     kind_broken = False
     for operand in op.operands:
@@ -244,11 +248,26 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
             for note in suggestions(op, views):
                 if note not in reported:
                     reported.add(note)
-                    ctx.api.note(note, site.context(broken[0].constraint.given[0]))
+                    _note(ctx, note, site.context(broken[0].constraint.given[0]))
         results.append(_result_type(op, views, ctx))
     if any_broken and len(combos) == 1:
         return AnyType(TypeOfAny.from_error)
     return _union(results)
+
+
+def _note(ctx: MethodContext, message: str, context: Context) -> None:
+    """A note beside an error; the checker has ``note`` though its interface does not."""
+    api = ctx.api
+    if isinstance(api, TypeChecker):
+        api.note(message, context)
+
+
+def _arity_broken(ctx: MethodContext) -> bool:
+    """Some actual argument maps to no parameter (too many arguments)."""
+    call = ctx.context
+    if not isinstance(call, CallExpr):
+        return False
+    return sum(len(actuals) for actuals in ctx.args) != len(call.args)
 
 
 def _unknown_shown(given: Names, expected: Names) -> str:
@@ -276,7 +295,7 @@ def loosen(op: Operation, signature: CallableType) -> CallableType:
     loose = AnyType(TypeOfAny.special_form)
     arg_types = [
         loose if name in relation_params else typ
-        for name, typ in zip(signature.arg_names, signature.arg_types)
+        for name, typ in zip(signature.arg_names, signature.arg_types, strict=False)
     ]
     return signature.copy_modified(arg_types=arg_types)
 
@@ -287,14 +306,17 @@ def loosen_signature(op: Operation, ctx: MethodSigContext) -> CallableType:
 
 
 def loosen_class_attribute(op: Operation, ctx: AttributeContext) -> Type:
-    """A class method read from its class (``PoseCoord.from_position_orientation``).
+    """A method read from its class (``PoseCoord.from_position_orientation``, or
+    ``PositionCoord.change_point(subject, argument)``).
 
-    mypy gives class-method calls no signature hook, so the callable is
-    loosened where it is read; the method hook then checks the call.
+    mypy gives such calls no signature hook, so the callable is loosened where
+    it is read; the method hook then checks the call.
     """
     callee = get_proper_type(ctx.default_attr_type)
     if isinstance(callee, CallableType):
         return loosen(op, callee)
+    if isinstance(callee, Overloaded):
+        return Overloaded([loosen(op, item) for item in callee.items])
     return ctx.default_attr_type
 
 

@@ -50,7 +50,7 @@ def _guarded(
     def run(ctx: _Ctx) -> _R:
         try:
             return hook(ctx)
-        except Exception as error:  # noqa: BLE001 - the user's type check must go on
+        except Exception as error:
             where = traceback.extract_tb(error.__traceback__)[-1]
             ctx.api.fail(
                 f"geotypes plugin: internal error while checking {what} "
@@ -133,8 +133,9 @@ class GeotypesPlugin(Plugin):
     def get_class_attribute_hook(
         self, fullname: str
     ) -> Callable[[AttributeContext], Type] | None:
+        """A method read from the class (a class method, or an unbound call)."""
         op = self._operation(fullname)
-        if op is None or not op.classmethod:
+        if op is None:
             return None
         return _guarded(
             functools.partial(loosen_class_attribute, op), _default_attribute, op.label
@@ -161,7 +162,7 @@ class GeotypesPlugin(Plugin):
         if relation not in RELATIONS:
             return None
         op = OPERATIONS.get((relation, method))
-        if op is not None and op.classmethod:
+        if op is not None:
             check: Callable[[MethodContext], Type] = functools.partial(operation_result, op)
         elif method in CONSTRUCTOR_METHODS:
             check = _constructor(RELATIONS[relation])

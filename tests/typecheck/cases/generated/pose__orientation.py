@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import Orientation, Pose
+from geotypes import Pose
 
 
 def correct() -> None:

@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import PoseCoord, PositionCoord
+from geotypes import PoseCoord
 
 
 def correct() -> None:

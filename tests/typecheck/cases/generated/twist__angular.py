@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import AngularVelocity, Twist
+from geotypes import Twist
 
 
 def correct() -> None:

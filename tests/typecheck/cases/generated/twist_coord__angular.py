@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import AngularVelocityCoord, TwistCoord
+from geotypes import TwistCoord
 
 
 def correct() -> None:

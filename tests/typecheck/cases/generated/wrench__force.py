@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import Force, Wrench
+from geotypes import Wrench
 
 
 def correct() -> None:

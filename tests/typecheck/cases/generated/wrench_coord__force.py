@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import ForceCoord, WrenchCoord
+from geotypes import WrenchCoord
 
 
 def correct() -> None:

@@ -2,7 +2,7 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import TorqueCoord, WrenchCoord
+from geotypes import WrenchCoord
 
 
 def correct() -> None:

@@ -1,0 +1,60 @@
+"""Static and runtime verdicts agree: every case file is also executed.
+
+For each case file, ``correct*`` functions must run without error, each
+``broken*`` function must raise ``SemanticError`` on exactly the line where
+mypy reports the mistake, with a message equal to one mypy reports there, and
+each ``runtime*`` function (names mypy cannot see) must raise. ``static*``
+functions are only type-checked.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import traceback
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+
+from geotypes import SemanticError
+from tests.typecheck import harness
+
+FILES = harness.case_files()
+
+
+def _load(path: Path) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(f"case_{path.stem}", path)
+    assert spec is not None
+    assert spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _functions(module: ModuleType, prefix: str) -> list[str]:
+    return sorted(n for n in vars(module) if n.startswith(prefix) and callable(vars(module)[n]))
+
+
+@pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(harness.CASES)))
+def test_runtime_agrees(path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    module = _load(path)
+    expected = {
+        (d.line, d.message) for d in harness.expectations(path) if d.severity == "error"
+    }
+    for name in _functions(module, "correct"):
+        getattr(module, name)()
+    broken = _functions(module, "broken")
+    for name in broken:
+        with pytest.raises(SemanticError) as caught:
+            getattr(module, name)()
+        frames = [f for f in traceback.extract_tb(caught.value.__traceback__)
+                  if Path(f.filename).resolve() == path.resolve()]
+        line = frames[-1].lineno
+        assert (line, str(caught.value)) in expected, (
+            f"{name}: runtime raised on line {line}: {caught.value}\n"
+            f"static expectations: {sorted(expected)}"
+        )
+    for name in _functions(module, "runtime"):  # non-literal names: run time only
+        with pytest.raises(SemanticError):
+            getattr(module, name)()
+    capsys.readouterr()  # reveal_type prints at run time
