@@ -16,6 +16,8 @@ Formulas: ``shared/design/semantics.md`` (De Laet et al., IEEE RAM 2013).
 
 from __future__ import annotations
 
+from typing import Final
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -47,6 +49,9 @@ __all__ = [
 ]
 
 Array = NDArray[np.float64]
+
+#: The bottom row of every homogeneous transform.
+_BOTTOM: Final = np.array([0.0, 0.0, 0.0, 1.0])
 
 
 # --------------------------------------------------------------------------
@@ -191,12 +196,16 @@ def matmul_self_other(m: Array, m_other: Array) -> Array:
 
 def pose_inverse(t: Array) -> Array:
     """T⁻¹ = [Rᵀ, -Rᵀ p; 0 1]."""
+    if t.ndim == 2:  # fast path: Tᵀ already holds Rᵀ in place
+        single: Array = t.T.copy()
+        single[:3, 3] = -single[:3, :3].dot(t[:3, 3])
+        single[3] = _BOTTOM
+        return single
     rt = _swap(t[..., :3, :3])
     out: Array = np.empty_like(t)
     out[..., :3, :3] = rt
     out[..., :3, 3] = -_matvec(rt, t[..., :3, 3])
-    out[..., 3, :3] = 0.0
-    out[..., 3, 3] = 1.0
+    out[..., 3, :] = _BOTTOM
     return out
 
 
@@ -237,13 +246,15 @@ def pose_from_parts(p: Array, r: Array) -> Array:
     out: Array = np.empty((*lead, 4, 4))
     out[..., :3, :3] = r
     out[..., :3, 3] = p
-    out[..., 3, :3] = 0.0
-    out[..., 3, 3] = 1.0
+    out[..., 3, :] = _BOTTOM
     return out
 
 
 def pose_transform(t: Array, p: Array) -> Array:
     """R p_arg + p: a position w.r.t. the pose's frame mapped to its reference frame."""
+    if t.ndim == 2 and p.ndim == 1:
+        single: Array = t[:3, :3].dot(p) + t[:3, 3]
+        return single
     return _matvec(t[..., :3, :3], p) + t[..., :3, 3]
 
 
