@@ -65,7 +65,7 @@ class Pattern:
     letters: tuple[str, ...]
 
 
-def P(kind: str, letters: str) -> Pattern:  # noqa: N802 - reads like the paper
+def P(kind: str, letters: str) -> Pattern:
     pattern = Pattern(kind, tuple(letters.split()))
     if len(pattern.letters) != len(SLOTS[kind]):
         raise ValueError(f"oracle: {kind} needs {len(SLOTS[kind])} letters: {letters}")
@@ -257,7 +257,7 @@ def _fixing(earlier: list[tuple[str, Pattern]], letter: str, slot: str,
             prefer: str | None) -> tuple[str, str] | None:
     """The first earlier operand slot holding ``letter``; of several, the same kind."""
     for name, candidate in earlier:
-        slots = [s for s, lt in zip(SLOTS[candidate.kind], candidate.letters) if lt == letter]
+        slots = [s for s, lt in zip(SLOTS[candidate.kind], candidate.letters, strict=False) if lt == letter]
         if not slots:
             continue
         if prefer in slots:
@@ -279,7 +279,7 @@ def constraints(r: Row) -> list[tuple[tuple[str, str], tuple[str, str]]]:
         earlier.append(("self", r.subject))
     found = []
     for name, pattern in r.args:
-        for slot, letter in zip(SLOTS[pattern.kind], pattern.letters):
+        for slot, letter in zip(SLOTS[pattern.kind], pattern.letters, strict=False):
             if pattern.kind in PINNED and slot == "coord_frame":
                 continue
             ref = _fixing(earlier, letter, slot, r.prefer.get((name, slot)))
