@@ -27,6 +27,8 @@ __all__ = ["ROTATION_TOLERANCE", "check_array", "check_names", "check_numbers", 
 #: chains of products, and rejects anything that is visibly not a rotation.
 ROTATION_TOLERANCE: Final = 1e-6
 
+_IDENTITY: Final = np.eye(3)
+
 #: Accepted dtype kinds: signed and unsigned integers, floats.
 _REAL_KINDS: Final = frozenset("iuf")
 
@@ -75,7 +77,7 @@ def check_array(
         raise ValueError(f"{label}: {what} must have shape {shape}, given shape {raw.shape}")
     array = np.array(raw, dtype=np.float64)  # always a private copy
     finite = np.isfinite(array)
-    if not finite.all():
+    if not finite.all():  # find the first culprit only on the error path
         index = tuple(int(i) for i in np.argwhere(~finite)[0])
         raise ValueError(f"{label}: {what} must be finite, given {array[index]} at index {index}")
     return array
@@ -83,13 +85,14 @@ def check_array(
 
 def _check_rotation(label: str, what: str, r: NDArray[np.float64]) -> None:
     """Orthonormal (RᵀR = I) and proper (det R = +1), within ``ROTATION_TOLERANCE``."""
-    deviation = float(np.max(np.abs(r.T.dot(r) - np.eye(3))))
+    deviation = float(np.abs(r.T.dot(r) - _IDENTITY).max())
     if deviation > ROTATION_TOLERANCE:
         raise ValueError(
             f"{label}: {what} must be a rotation matrix (orthonormal): max|R^T R - I| = "
             f"{deviation:.3g} exceeds the tolerance {ROTATION_TOLERANCE:g}"
         )
-    det = float(np.linalg.det(r))
+    (a, b, c), (d, e, f), (g, h, i) = r.tolist()
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)  # faster than linalg
     if abs(det - 1.0) > ROTATION_TOLERANCE:
         raise ValueError(
             f"{label}: {what} must be a proper rotation matrix (det +1), given det "
