@@ -194,7 +194,10 @@ def constructor_overloads(
             args = [literal[slot] for slot in relation.slots]
             params += [f"{slot}: {literal[slot]}" for slot in relation.slots]
         else:
-            args = ["str"] * len(relation.slots)
+            # Any, not str, in every slot: a relation built from a name only known at
+            # run time must still combine with literal-named ones under pyright
+            # (invariant parameters would reject Literal['e'] against str).
+            args = ["Any"] * len(relation.slots)
             params += [f"{slot}: str" for slot in relation.slots]
         params += arrays
         own = generic(relation.name, args)
@@ -298,7 +301,7 @@ def render_stub() -> str:
         "``python tools/generate.py`` after changing the rules table.",
         '"""',
         "",
-        "from typing import Final, Generic, TypeVar, overload",
+        "from typing import Any, Final, Generic, TypeVar, overload",
         "from typing import Literal as Lit",
         "",
         "import numpy as np",

@@ -38,6 +38,9 @@ def plain(name: str) -> None:
     reveal_type(subject)
     other = PositionCoord(name, name, name, name, name, [0.0, 0.0, 0.0])
     _ = subject.compose(other)
+    literal = PositionCoord("f", "D", "g", "E", "r", [0.0, 0.0, 0.0])
+    _ = subject.compose(literal)
+    _ = literal.inverse().compose(subject)
 
 
 pinned = OrientationCoord("a", "C", "b", "D", "c", [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
@@ -117,12 +120,13 @@ def test_broken_constraints_are_errors_on_the_call(checked: Any) -> None:
 
 
 def test_plain_str_names_and_pinned_construction(checked: Any) -> None:
-    """Plain str names fall back to str slots; a pinned mismatch is not caught at construction."""
+    """Plain str names fall back to Any slots, which combine with literal-named relations;
+    a pinned mismatch is not caught at construction."""
     _, by_line = checked
     extra = {line: diags for (file, line), diags in by_line.items() if file == "case_extra.py"}
     assert not [d for diags in extra.values() for d in diags if d["severity"] == "error"]
     messages = [d["message"] for diags in extra.values() for d in diags]
-    assert any("PositionCoord[str, str, str, str, str]" in m for m in messages), messages
+    assert any("PositionCoord[Any, Any, Any, Any, Any]" in m for m in messages), messages
     # pyright joins the two names of the pinned TypeVar into a union: no error here,
     # but the union then mismatches any single name in later operations.
     assert any("Literal['b', 'c']" in m for m in messages), messages
