@@ -89,80 +89,193 @@ class Row:
 def _rows() -> list[Row]:
     rows: list[Row] = []
 
-    def add(owner: str, name: str, subject: str | None, args: dict[str, Pattern],
-            result: Pattern | None, extra: tuple[str, ...] = (),
-            prefer: dict[tuple[str, str], str] | None = None) -> None:
-        rows.append(Row(owner, name, P(owner, subject) if subject is not None else None,
-                        tuple(args.items()), result, extra, prefer or {}))
+    def add(
+        owner: str,
+        name: str,
+        subject: str | None,
+        args: dict[str, Pattern],
+        result: Pattern | None,
+        extra: tuple[str, ...] = (),
+        prefer: dict[tuple[str, str], str] | None = None,
+    ) -> None:
+        rows.append(
+            Row(
+                owner,
+                name,
+                P(owner, subject) if subject is not None else None,
+                tuple(args.items()),
+                result,
+                extra,
+                prefer or {},
+            )
+        )
 
     def ccf(owner: str, subject: str, result: str) -> None:
-        add(owner, "change_coordinate_frame", subject,
-            {"orientation": P("OrientationCoord", "r X s Y s")}, P(owner, result))
+        add(
+            owner,
+            "change_coordinate_frame",
+            subject,
+            {"orientation": P("OrientationCoord", "r X s Y s")},
+            P(owner, result),
+        )
 
     # Position (e|C, f|D, [r])
     s = "e C f D r"
     add("PositionCoord", "inverse", s, {}, P("PositionCoord", "f D e C r"))
-    add("PositionCoord", "compose", s, {"other": P("PositionCoord", "f D g E r")},
-        P("PositionCoord", "e C g E r"))
-    add("PositionCoord", "change_point", s, {"position": P("PositionCoord", "e2 C e C r")},
-        P("PositionCoord", "e2 C f D r"))
-    add("PositionCoord", "change_reference_point", s,
-        {"position": P("PositionCoord", "f D f2 D r")}, P("PositionCoord", "e C f2 D r"))
+    add(
+        "PositionCoord",
+        "compose",
+        s,
+        {"other": P("PositionCoord", "f D g E r")},
+        P("PositionCoord", "e C g E r"),
+    )
+    add(
+        "PositionCoord",
+        "change_point",
+        s,
+        {"position": P("PositionCoord", "e2 C e C r")},
+        P("PositionCoord", "e2 C f D r"),
+    )
+    add(
+        "PositionCoord",
+        "change_reference_point",
+        s,
+        {"position": P("PositionCoord", "f D f2 D r")},
+        P("PositionCoord", "e C f2 D r"),
+    )
     ccf("PositionCoord", s, "e C f D s")
     # Orientation ([a]|C, [b]|D, [b])
     s = "a C b D b"
     add("OrientationCoord", "inverse", s, {}, P("OrientationCoord", "b D a C a"))
-    add("OrientationCoord", "compose", s, {"other": P("OrientationCoord", "b D c E c")},
-        P("OrientationCoord", "a C c E c"))
-    add("OrientationCoord", "change_orientation_frame", s,
-        {"orientation": P("OrientationCoord", "a2 C a C a")}, P("OrientationCoord", "a2 C b D b"))
-    add("OrientationCoord", "change_reference_orientation_frame", s,
+    add(
+        "OrientationCoord",
+        "compose",
+        s,
+        {"other": P("OrientationCoord", "b D c E c")},
+        P("OrientationCoord", "a C c E c"),
+    )
+    add(
+        "OrientationCoord",
+        "change_orientation_frame",
+        s,
+        {"orientation": P("OrientationCoord", "a2 C a C a")},
+        P("OrientationCoord", "a2 C b D b"),
+    )
+    add(
+        "OrientationCoord",
+        "change_reference_orientation_frame",
+        s,
         {"orientation": P("OrientationCoord", "b D b2 D b2")},
-        P("OrientationCoord", "a C b2 D b2"))
+        P("OrientationCoord", "a C b2 D b2"),
+    )
     # Pose ((e,[a])|C, (f,[b])|D, [b])
     s = "e a C f b D b"
     add("PoseCoord", "inverse", s, {}, P("PoseCoord", "f b D e a C a"))
-    add("PoseCoord", "compose", s, {"other": P("PoseCoord", "f b D g c E c")},
-        P("PoseCoord", "e a C g c E c"))
-    add("PoseCoord", "change_point", s, {"position": P("PositionCoord", "e2 C e C b")},
-        P("PoseCoord", "e2 a C f b D b"))
-    add("PoseCoord", "change_reference_point", s,
-        {"position": P("PositionCoord", "f D f2 D b")}, P("PoseCoord", "e a C f2 b D b"))
-    add("PoseCoord", "change_orientation_frame", s,
-        {"orientation": P("OrientationCoord", "a2 C a C a")}, P("PoseCoord", "e a2 C f b D b"))
-    add("PoseCoord", "change_reference_orientation_frame", s,
-        {"orientation": P("OrientationCoord", "b D b2 D b2")}, P("PoseCoord", "e a C f b2 D b2"))
+    add(
+        "PoseCoord",
+        "compose",
+        s,
+        {"other": P("PoseCoord", "f b D g c E c")},
+        P("PoseCoord", "e a C g c E c"),
+    )
+    add(
+        "PoseCoord",
+        "change_point",
+        s,
+        {"position": P("PositionCoord", "e2 C e C b")},
+        P("PoseCoord", "e2 a C f b D b"),
+    )
+    add(
+        "PoseCoord",
+        "change_reference_point",
+        s,
+        {"position": P("PositionCoord", "f D f2 D b")},
+        P("PoseCoord", "e a C f2 b D b"),
+    )
+    add(
+        "PoseCoord",
+        "change_orientation_frame",
+        s,
+        {"orientation": P("OrientationCoord", "a2 C a C a")},
+        P("PoseCoord", "e a2 C f b D b"),
+    )
+    add(
+        "PoseCoord",
+        "change_reference_orientation_frame",
+        s,
+        {"orientation": P("OrientationCoord", "b D b2 D b2")},
+        P("PoseCoord", "e a C f b2 D b2"),
+    )
     add("PoseCoord", "position", s, {}, P("PositionCoord", "e C f D b"))
     add("PoseCoord", "orientation", s, {}, P("OrientationCoord", "a C b D b"))
-    add("PoseCoord", "from_position_orientation", None,
-        {"position": P("PositionCoord", "e C f D b"),
-         "orientation": P("OrientationCoord", "a C b D b")},
-        P("PoseCoord", "e a C f b D b"))
-    add("PoseCoord", "transform", s, {"position": P("PositionCoord", "x X e C a")},
-        P("PositionCoord", "x X f D b"))
-    add("PoseCoord", "integrate", s, {"twist": P("TwistCoord", "e C D b")},
-        P("PoseCoord", s), extra=("dt",),
-        prefer={("twist", "coord_frame"): "ref_orientation_frame"})
+    add(
+        "PoseCoord",
+        "from_position_orientation",
+        None,
+        {
+            "position": P("PositionCoord", "e C f D b"),
+            "orientation": P("OrientationCoord", "a C b D b"),
+        },
+        P("PoseCoord", "e a C f b D b"),
+    )
+    add(
+        "PoseCoord",
+        "transform",
+        s,
+        {"position": P("PositionCoord", "x X e C a")},
+        P("PositionCoord", "x X f D b"),
+    )
+    add(
+        "PoseCoord",
+        "integrate",
+        s,
+        {"twist": P("TwistCoord", "e C D b")},
+        P("PoseCoord", s),
+        extra=("dt",),
+        prefer={("twist", "coord_frame"): "ref_orientation_frame"},
+    )
     # Linear velocity (e|C, D, [r]); angular velocity (C, D, [r]); twist (e|C, D, [r])
     for kind in ("LinearVelocityCoord", "TwistCoord"):
         s = "e C D r"
         add(kind, "inverse", s, {}, P(kind, "e D C r"))
         add(kind, "compose", s, {"other": P(kind, "e D E r")}, P(kind, "e C E r"))
         ccf(kind, s, "e C D s")
-    add("LinearVelocityCoord", "change_point", "e C D r",
-        {"position": P("PositionCoord", "e2 C e C r"),
-         "angular_velocity": P("AngularVelocityCoord", "C D r")},
-        P("LinearVelocityCoord", "e2 C D r"))
+    add(
+        "LinearVelocityCoord",
+        "change_point",
+        "e C D r",
+        {
+            "position": P("PositionCoord", "e2 C e C r"),
+            "angular_velocity": P("AngularVelocityCoord", "C D r"),
+        },
+        P("LinearVelocityCoord", "e2 C D r"),
+    )
     add("AngularVelocityCoord", "inverse", "C D r", {}, P("AngularVelocityCoord", "D C r"))
-    add("AngularVelocityCoord", "compose", "C D r", {"other": P("AngularVelocityCoord", "D E r")},
-        P("AngularVelocityCoord", "C E r"))
+    add(
+        "AngularVelocityCoord",
+        "compose",
+        "C D r",
+        {"other": P("AngularVelocityCoord", "D E r")},
+        P("AngularVelocityCoord", "C E r"),
+    )
     ccf("AngularVelocityCoord", "C D r", "C D s")
-    add("TwistCoord", "change_point", "e C D r", {"position": P("PositionCoord", "e2 C e C r")},
-        P("TwistCoord", "e2 C D r"))
-    add("TwistCoord", "from_velocities", None,
-        {"linear": P("LinearVelocityCoord", "e C D r"),
-         "angular": P("AngularVelocityCoord", "C D r")},
-        P("TwistCoord", "e C D r"))
+    add(
+        "TwistCoord",
+        "change_point",
+        "e C D r",
+        {"position": P("PositionCoord", "e2 C e C r")},
+        P("TwistCoord", "e2 C D r"),
+    )
+    add(
+        "TwistCoord",
+        "from_velocities",
+        None,
+        {
+            "linear": P("LinearVelocityCoord", "e C D r"),
+            "angular": P("AngularVelocityCoord", "C D r"),
+        },
+        P("TwistCoord", "e C D r"),
+    )
     add("TwistCoord", "linear", "e C D r", {}, P("LinearVelocityCoord", "e C D r"))
     add("TwistCoord", "angular", "e C D r", {}, P("AngularVelocityCoord", "C D r"))
     add("TwistCoord", "power", "e C D r", {"wrench": P("WrenchCoord", "e C D r")}, None)
@@ -172,14 +285,27 @@ def _rows() -> list[Row]:
     for kind in ("TorqueCoord", "WrenchCoord"):
         add(kind, "inverse", "e C D r", {}, P(kind, "e D C r"))
         ccf(kind, "e C D r", "e C D s")
-    add("TorqueCoord", "change_point", "e C D r",
+    add(
+        "TorqueCoord",
+        "change_point",
+        "e C D r",
         {"position": P("PositionCoord", "e2 C e C r"), "force": P("ForceCoord", "C D r")},
-        P("TorqueCoord", "e2 C D r"))
-    add("WrenchCoord", "change_point", "e C D r", {"position": P("PositionCoord", "e2 C e C r")},
-        P("WrenchCoord", "e2 C D r"))
-    add("WrenchCoord", "from_force_torque", None,
+        P("TorqueCoord", "e2 C D r"),
+    )
+    add(
+        "WrenchCoord",
+        "change_point",
+        "e C D r",
+        {"position": P("PositionCoord", "e2 C e C r")},
+        P("WrenchCoord", "e2 C D r"),
+    )
+    add(
+        "WrenchCoord",
+        "from_force_torque",
+        None,
         {"force": P("ForceCoord", "C D r"), "torque": P("TorqueCoord", "e C D r")},
-        P("WrenchCoord", "e C D r"))
+        P("WrenchCoord", "e C D r"),
+    )
     add("WrenchCoord", "force", "e C D r", {}, P("ForceCoord", "C D r"))
     add("WrenchCoord", "torque", "e C D r", {}, P("TorqueCoord", "e C D r"))
     return rows
@@ -253,11 +379,16 @@ def _kind(slot: str) -> str:
     return "coord" if slot == "coord_frame" else slot.removeprefix("ref_")
 
 
-def _fixing(earlier: list[tuple[str, Pattern]], letter: str, slot: str,
-            prefer: str | None) -> tuple[str, str] | None:
+def _fixing(
+    earlier: list[tuple[str, Pattern]], letter: str, slot: str, prefer: str | None
+) -> tuple[str, str] | None:
     """The first earlier operand slot holding ``letter``; of several, the same kind."""
     for name, candidate in earlier:
-        slots = [s for s, lt in zip(SLOTS[candidate.kind], candidate.letters, strict=False) if lt == letter]
+        slots = [
+            s
+            for s, lt in zip(SLOTS[candidate.kind], candidate.letters, strict=False)
+            if lt == letter
+        ]
         if not slots:
             continue
         if prefer in slots:
@@ -286,8 +417,10 @@ def constraints(r: Row) -> list[tuple[tuple[str, str], tuple[str, str]]]:
             if ref is None:
                 continue
             given = slot
-            if pattern.kind in PINNED and slot == "ref_orientation_frame" and (
-                ref[1] == "coord_frame"
+            if (
+                pattern.kind in PINNED
+                and slot == "ref_orientation_frame"
+                and (ref[1] == "coord_frame")
             ):
                 given = "coord_frame"
             found.append(((name, given), ref))

@@ -21,17 +21,17 @@ from typing import Final
 
 __all__ = [
     "CODES",
+    "OPERATIONS",
+    "RELATIONS",
+    "SLOT_LABELS",
+    "TABLE_HASH",
     "Code",
     "Constraint",
-    "OPERATIONS",
     "Operation",
     "Param",
-    "RELATIONS",
     "Relation",
     "Result",
-    "SLOT_LABELS",
     "Slot",
-    "TABLE_HASH",
     "format_kind_error",
     "format_name_error",
     "format_unchecked",
@@ -446,7 +446,10 @@ _ROWS: list[Operation] = [
         "other: PositionCoord",
         "other.point = self.ref_point; other.body = self.ref_body; "
         "other.coord_frame = self.coord_frame",
-        ("PositionCoord", "self.point, self.body, other.ref_point, other.ref_body, self.coord_frame"),
+        (
+            "PositionCoord",
+            "self.point, self.body, other.ref_point, other.ref_body, self.coord_frame",
+        ),
         "add",
         "Chain e|C w.r.t. f|D with f|D w.r.t. g|E into e|C w.r.t. g|E: p + p_other.",
     ),
@@ -456,7 +459,10 @@ _ROWS: list[Operation] = [
         "position: PositionCoord",
         "position.ref_point = self.point; position.body = self.body; "
         "position.ref_body = self.body; position.coord_frame = self.coord_frame",
-        ("PositionCoord", "position.point, self.body, self.ref_point, self.ref_body, self.coord_frame"),
+        (
+            "PositionCoord",
+            "position.point, self.body, self.ref_point, self.ref_body, self.coord_frame",
+        ),
         "add",
         "Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C: p_arg + p.",
     ),
@@ -466,7 +472,10 @@ _ROWS: list[Operation] = [
         "position: PositionCoord",
         "position.point = self.ref_point; position.body = self.ref_body; "
         "position.ref_body = self.ref_body; position.coord_frame = self.coord_frame",
-        ("PositionCoord", "self.point, self.body, position.ref_point, self.ref_body, self.coord_frame"),
+        (
+            "PositionCoord",
+            "self.point, self.body, position.ref_point, self.ref_body, self.coord_frame",
+        ),
         "add",
         "Move the reference point from f|D to f2|D, given the position of f|D w.r.t. "
         "f2|D: p + p_arg.",
@@ -896,7 +905,9 @@ def operations_of(relation: str) -> tuple[Operation, ...]:
 # Messages: the same text at run time and in mypy.
 # --------------------------------------------------------------------------
 
-VIOLATION: Final = "{operation}: the {given} must equal the {expected} (expected {want}, given {got})"
+VIOLATION: Final = (
+    "{operation}: the {given} must equal the {expected} (expected {want}, given {got})"
+)
 KIND_ERROR: Final = "{operation}: {operand} must be a {kind}, given {got}"
 NAME_ERROR: Final = "{operation}: the {slot} must be a non-empty name, given {got}"
 UNCHECKED: Final = (
@@ -952,7 +963,9 @@ def format_name_error(relation: str, slot: Slot, got: str) -> str:
     return NAME_ERROR.format(operation=relation, slot=SLOT_LABELS[slot], got=got)
 
 
-def format_unchecked(operation: Operation | None, relation: str, constraint: Constraint, got: str) -> str:
+def format_unchecked(
+    operation: Operation | None, relation: str, constraint: Constraint, got: str
+) -> str:
     """The opt-in note that a constraint holds a non-literal name and is left to run time."""
     return UNCHECKED.format(
         operation=operation.label if operation is not None else relation,

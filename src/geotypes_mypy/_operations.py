@@ -32,6 +32,7 @@ from mypy.types import (
     get_proper_type,
 )
 
+from geotypes._hints import hints
 from geotypes.rules import (
     RELATIONS,
     Constraint,
@@ -39,7 +40,6 @@ from geotypes.rules import (
     format_kind_error,
     format_unchecked,
     format_violation,
-    operations_of,
 )
 from geotypes_mypy._codes import ERROR_CODES, KIND, UNCHECKED
 from geotypes_mypy._names import Names, names_of, same_type_variable
@@ -93,9 +93,7 @@ def _relation_views(typ: Type, kind: str) -> list[View]:
 
 def _shown_type(proper: ProperType) -> str:
     """A non-relation type as the runtime would name it (``type(x).__name__``)."""
-    if isinstance(proper, TypeType) or (
-        isinstance(proper, CallableType) and proper.is_type_obj()
-    ):
+    if isinstance(proper, TypeType) or (isinstance(proper, CallableType) and proper.is_type_obj()):
         return "type"
     if isinstance(proper, CallableType):
         return "function"
@@ -128,37 +126,17 @@ def check_constraints(
     return broken, unchecked
 
 
-def _fits(op: Operation, views: dict[str, View]) -> bool:
-    broken, _ = check_constraints(op.constraints, views)
-    return not broken
+def _slot_of(views: dict[str, View]) -> Callable[[str, str], str | None]:
+    """The hint module's view of the operands: a single literal name, else None."""
 
+    def slot_of(operand: str, slot: str) -> str | None:
+        view = views.get(operand)
+        names = view.slots.get(slot) if view is not None else None
+        if names is None or names.values is None or len(names.values) != 1:
+            return None
+        return next(iter(names.values))
 
-def suggestions(op: Operation, views: dict[str, View]) -> list[str]:
-    """Other operations this call's operands fit, for a note beside the error."""
-    if op.classmethod or len(op.relation_params) != 1:
-        return []
-    param = op.relation_params[0]
-    notes: list[str] = []
-    for other in operations_of(op.owner):
-        if other is op or other.classmethod or len(other.relation_params) != 1:
-            continue
-        other_param = other.relation_params[0]
-        if other_param.kind != param.kind:
-            continue
-        renamed = {"self": views["self"], other_param.name: views[param.name]}
-        if _fits(other, renamed):
-            notes.append(
-                f"the argument fits {other.label} instead: did you mean "
-                f".{other.name}(...)?"
-            )
-    if param.kind == op.owner:
-        swapped = {"self": views[param.name], param.name: views["self"]}
-        if _fits(op, swapped):
-            notes.append(
-                f"the subject and the argument fit {op.label} the other way round: "
-                f"did you mean argument.{op.name}(subject)?"
-            )
-    return notes
+    return slot_of
 
 
 class CallSite:
@@ -189,7 +167,8 @@ def _combinations(per_operand: dict[str, list[View]]) -> list[dict[str, View]]:
         count *= len(views)
     if count > MAX_COMBINATIONS:
         return []
-    return [dict(zip(keys, combo, strict=False)) for combo in itertools.product(*per_operand.values())]
+    combos = itertools.product(*per_operand.values())
+    return [dict(zip(keys, combo, strict=True)) for combo in combos]
 
 
 def operation_result(op: Operation, ctx: MethodContext) -> Type:
@@ -215,8 +194,12 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
 
     combos = _combinations(per_operand)
     if not combos:  # too many union members to enumerate: check as unknown
-        combos = [{o: View.unknown(op.operand_kind(o), AnyType(TypeOfAny.special_form))
-                   for o in per_operand}]
+        combos = [
+            {
+                o: View.unknown(op.operand_kind(o), AnyType(TypeOfAny.special_form))
+                for o in per_operand
+            }
+        ]
     reported: set[str] = set()
     results: list[Type] = []
     any_broken = False
@@ -225,7 +208,10 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
         for violation in broken:
             any_broken = True
             message = format_violation(
-                op, op.owner, violation.constraint, violation.expected.shown(),
+                op,
+                op.owner,
+                violation.constraint,
+                violation.expected.shown(),
                 violation.given.shown(),
             )
             if message not in reported:
@@ -237,15 +223,16 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
                 )
         for violation in unchecked:
             message = format_unchecked(
-                op, op.owner, violation.constraint,
+                op,
+                op.owner,
+                violation.constraint,
                 _unknown_shown(violation.given, violation.expected),
             )
             if message not in reported:
                 reported.add(message)
-                ctx.api.fail(message, site.context(violation.constraint.given[0]),
-                             code=UNCHECKED)
+                ctx.api.fail(message, site.context(violation.constraint.given[0]), code=UNCHECKED)
         if broken:
-            for note in suggestions(op, views):
+            for note in hints(op, _slot_of(views)):
                 if note not in reported:
                     reported.add(note)
                     _note(ctx, note, site.context(broken[0].constraint.given[0]))

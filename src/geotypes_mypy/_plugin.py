@@ -126,20 +126,14 @@ class GeotypesPlugin(Plugin):
         op = self._operation(fullname)
         if op is None:
             return None
-        return _guarded(
-            functools.partial(loosen_signature, op), _default_signature, op.label
-        )
+        return _guarded(functools.partial(loosen_signature, op), _default_signature, op.label)
 
-    def get_class_attribute_hook(
-        self, fullname: str
-    ) -> Callable[[AttributeContext], Type] | None:
+    def get_class_attribute_hook(self, fullname: str) -> Callable[[AttributeContext], Type] | None:
         """A method read from the class (a class method, or an unbound call)."""
         op = self._operation(fullname)
         if op is None:
             return None
-        return _guarded(
-            functools.partial(loosen_class_attribute, op), _default_attribute, op.label
-        )
+        return _guarded(functools.partial(loosen_class_attribute, op), _default_attribute, op.label)
 
     def get_method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
         if " of " in fullname:  # a class method called on its class: "method of Class"

@@ -68,9 +68,19 @@ def case_files() -> list[Path]:
 def run_mypy(paths: list[Path], *extra: str, cache_dir: Path) -> dict[Path, list[Diagnostic]]:
     """mypy's diagnostics per file, from one run over all ``paths``."""
     command = [
-        sys.executable, "-m", "mypy", "--config-file", str(CONFIG),
-        "--cache-dir", str(cache_dir), "--no-error-summary", "--show-error-codes",
-        "--hide-error-context", "--no-pretty", "--show-absolute-path", *extra,
+        sys.executable,
+        "-m",
+        "mypy",
+        "--config-file",
+        str(CONFIG),
+        "--cache-dir",
+        str(cache_dir),
+        "--no-error-summary",
+        "--show-error-codes",
+        "--hide-error-context",
+        "--no-pretty",
+        "--show-absolute-path",
+        *extra,
         *map(str, paths),
     ]
     env = {**os.environ, "MYPY_FORCE_COLOR": "0", "NO_COLOR": "1"}

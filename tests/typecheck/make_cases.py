@@ -26,8 +26,7 @@ NUMBERS = {
     "PositionCoord": "[0.1, 0.2, 0.3]",
     "OrientationCoord": "[[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]",
     "PoseCoord": (
-        "[[0.0, -1.0, 0.0, 0.1], [1.0, 0.0, 0.0, 0.2], [0.0, 0.0, 1.0, 0.3], "
-        "[0.0, 0.0, 0.0, 1.0]]"
+        "[[0.0, -1.0, 0.0, 0.1], [1.0, 0.0, 0.0, 0.2], [0.0, 0.0, 1.0, 0.3], [0.0, 0.0, 0.0, 1.0]]"
     ),
     "LinearVelocityCoord": "[0.4, 0.5, 0.6]",
     "AngularVelocityCoord": "[0.7, 0.8, 0.9]",
@@ -86,8 +85,13 @@ def _violations(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[orac
         if given != expected:
             found.append(
                 oracle.Expected(
-                    oracle.code_of(g_slot, e_slot), g_slot, roles[g_op], e_slot,
-                    roles[e_op], expected, given,
+                    oracle.code_of(g_slot, e_slot),
+                    g_slot,
+                    roles[g_op],
+                    e_slot,
+                    roles[e_op],
+                    expected,
+                    given,
                 )
             )
     return found
@@ -97,30 +101,53 @@ def _fits(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> bool:
     return not _violations(row, names)
 
 
+def _inverse_names(kind: str, names: tuple[str, ...]) -> tuple[str, ...] | None:
+    """The names of the inverse relation, by the oracle's own inverse row."""
+    try:
+        inverse = oracle.row(kind, "inverse")
+    except KeyError:
+        return None
+    assert inverse.subject is not None
+    assert inverse.result is not None
+    by_letter = dict(zip(inverse.subject.letters, names, strict=True))
+    return tuple(by_letter[letter] for letter in inverse.result.letters)
+
+
 def _suggestions(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[str]:
-    """The notes for a broken call: other one-argument operations the operands fit."""
-    if row.subject is None or len(row.args) != 1:
-        return []
-    (arg_name, arg_pattern), = row.args
+    """The notes for a broken call: nearby calls that fit the same operands.
+
+    Another operation of the class taking the same kinds; the subject and the
+    argument swapped; the inverse of one argument.
+    """
+    label = f"{row.owner}.{row.name}"
     notes = []
+    kinds = [p.kind for _, p in row.args]
     for other in oracle.ROWS:
-        if other.owner != row.owner or other is row or other.subject is None:
+        if (
+            other.owner != row.owner
+            or other is row
+            or (other.subject is None) != (row.subject is None)
+        ):
             continue
-        if len(other.args) != 1 or other.args[0][1].kind != arg_pattern.kind:
+        if [p.kind for _, p in other.args] != kinds or other.extra != row.extra:
             continue
-        renamed = {"self": names["self"], other.args[0][0]: names[arg_name]}
+        renamed = {new: names[old] for (new, _), (old, _) in zip(other.args, row.args, strict=True)}
+        if row.subject is not None:
+            renamed["self"] = names["self"]
         if _fits(other, renamed):
+            notes.append(f"hint: these operands fit {other.owner}.{other.name}")
+    if row.subject is not None and len(row.args) == 1 and kinds[0] == row.owner:
+        ((arg, _),) = row.args
+        if _fits(row, {"self": names[arg], arg: names["self"]}):
             notes.append(
-                f"the argument fits {other.owner}.{other.name} instead: did you mean "
-                f".{other.name}(...)?"
+                f"hint: these operands fit {label} with the subject and the argument swapped"
             )
-    if arg_pattern.kind == row.owner and _fits(
-        row, {"self": names[arg_name], arg_name: names["self"]}
-    ):
-        notes.append(
-            f"the subject and the argument fit {row.owner}.{row.name} the other way round: "
-            f"did you mean argument.{row.name}(subject)?"
-        )
+    roles = oracle._roles(row)
+    for name, pattern in row.args:
+        inverse = _inverse_names(pattern.kind, names[name])
+        if inverse is not None and _fits(row, {**names, name: inverse}):
+            role = "the argument" if roles[name] == "argument" else f"the {roles[name]}"
+            notes.append(f"hint: these operands fit {label} with the inverse of {role}")
     return notes
 
 
@@ -180,9 +207,7 @@ def case_file(row: oracle.Row) -> str:
 
 
 def expected_files() -> dict[Path, str]:
-    return {
-        CASES / f"{snake(row.owner)}__{row.name}.py": case_file(row) for row in oracle.ROWS
-    }
+    return {CASES / f"{snake(row.owner)}__{row.name}.py": case_file(row) for row in oracle.ROWS}
 
 
 def main(argv: list[str]) -> int:

@@ -27,8 +27,9 @@ def test_every_operation_has_a_case() -> None:
     from tests.typecheck.make_cases import snake
 
     names = {p.stem for p in (harness.CASES / "generated").glob("*.py")}
-    missing = [op.label for op in OPERATIONS.values()
-               if f"{snake(op.owner)}__{op.name}" not in names]
+    missing = [
+        op.label for op in OPERATIONS.values() if f"{snake(op.owner)}__{op.name}" not in names
+    ]
     assert not missing
 
 

@@ -38,17 +38,18 @@ def _functions(module: ModuleType, prefix: str) -> list[str]:
 @pytest.mark.parametrize("path", FILES, ids=lambda p: str(p.relative_to(harness.CASES)))
 def test_runtime_agrees(path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     module = _load(path)
-    expected = {
-        (d.line, d.message) for d in harness.expectations(path) if d.severity == "error"
-    }
+    expected = {(d.line, d.message) for d in harness.expectations(path) if d.severity == "error"}
     for name in _functions(module, "correct"):
         getattr(module, name)()
     broken = _functions(module, "broken")
     for name in broken:
         with pytest.raises(SemanticError) as caught:
             getattr(module, name)()
-        frames = [f for f in traceback.extract_tb(caught.value.__traceback__)
-                  if Path(f.filename).resolve() == path.resolve()]
+        frames = [
+            f
+            for f in traceback.extract_tb(caught.value.__traceback__)
+            if Path(f.filename).resolve() == path.resolve()
+        ]
         line = frames[-1].lineno
         assert (line, str(caught.value)) in expected, (
             f"{name}: runtime raised on line {line}: {caught.value}\n"

@@ -30,5 +30,5 @@ def broken_orientation_ref_body() -> None:
     subject = Orientation("a", "C", "b", "D")
     orientation = Orientation("b", "D", "b2", "Q")
     # E[geo-body]: Orientation.change_reference_orientation_frame: the reference body of the argument must equal the reference body of the subject (expected "D", given "Q")
-    # N: the argument fits Orientation.compose instead: did you mean .compose(...)?
+    # N: hint: these operands fit Orientation.compose
     subject.change_reference_orientation_frame(orientation)

@@ -30,5 +30,5 @@ def broken_orientation_ref_body() -> None:
     subject = OrientationCoord("a", "C", "b", "D", "b", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     orientation = OrientationCoord("b", "D", "b2", "Q", "b2", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
     # E[geo-body]: OrientationCoord.change_reference_orientation_frame: the reference body of the argument must equal the reference body of the subject (expected "D", given "Q")
-    # N: the argument fits OrientationCoord.compose instead: did you mean .compose(...)?
+    # N: hint: these operands fit OrientationCoord.compose
     subject.change_reference_orientation_frame(orientation)

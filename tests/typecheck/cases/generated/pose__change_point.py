@@ -16,7 +16,7 @@ def broken_position_body() -> None:
     subject = Pose("e", "a", "C", "f", "b", "D")
     position = Position("e2", "Q", "e", "C")
     # E[geo-body]: Pose.change_point: the body of the argument must equal the body of the subject (expected "C", given "Q")
-    # N: the argument fits Pose.transform instead: did you mean .transform(...)?
+    # N: hint: these operands fit Pose.transform
     subject.change_point(position)
 
 

@@ -30,5 +30,5 @@ def broken_position_ref_body() -> None:
     subject = Position("e", "C", "f", "D")
     position = Position("f", "D", "f2", "Q")
     # E[geo-body]: Position.change_reference_point: the reference body of the argument must equal the reference body of the subject (expected "D", given "Q")
-    # N: the argument fits Position.compose instead: did you mean .compose(...)?
+    # N: hint: these operands fit Position.compose
     subject.change_reference_point(position)

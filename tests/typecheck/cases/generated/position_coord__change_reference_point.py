@@ -30,7 +30,7 @@ def broken_position_ref_body() -> None:
     subject = PositionCoord("e", "C", "f", "D", "r", [0.1, 0.2, 0.3])
     position = PositionCoord("f", "D", "f2", "Q", "r", [0.1, 0.2, 0.3])
     # E[geo-body]: PositionCoord.change_reference_point: the reference body of the argument must equal the reference body of the subject (expected "D", given "Q")
-    # N: the argument fits PositionCoord.compose instead: did you mean .compose(...)?
+    # N: hint: these operands fit PositionCoord.compose
     subject.change_reference_point(position)
 
 

@@ -42,8 +42,8 @@ def broken_fits_change_reference_point() -> None:
     # E[geo-point]: PositionCoord.change_point: the reference point of the argument must equal the point of the subject (expected "e", given "f2")
     # E[geo-body]: PositionCoord.change_point: the body of the argument must equal the body of the subject (expected "C", given "D")
     # E[geo-body]: PositionCoord.change_point: the reference body of the argument must equal the body of the subject (expected "C", given "D")
-    # N: the argument fits PositionCoord.compose instead: did you mean .compose(...)?
-    # N: the argument fits PositionCoord.change_reference_point instead: did you mean .change_reference_point(...)?
+    # N: hint: these operands fit PositionCoord.compose
+    # N: hint: these operands fit PositionCoord.change_reference_point
     subject.change_point(argument)
 
 
@@ -54,7 +54,7 @@ def broken_swapped_compose() -> None:
     reveal_type(first.compose(second))
     # E[geo-point]: PositionCoord.compose: the point of the argument must equal the reference point of the subject (expected "g", given "e")
     # E[geo-body]: PositionCoord.compose: the body of the argument must equal the reference body of the subject (expected "E", given "C")
-    # N: the subject and the argument fit PositionCoord.compose the other way round: did you mean argument.compose(subject)?
+    # N: hint: these operands fit PositionCoord.compose with the subject and the argument swapped
     second.compose(first)
 
 
