@@ -401,15 +401,21 @@ def _fixing(
 def constraints(r: Row) -> list[tuple[tuple[str, str], tuple[str, str]]]:
     """Every (given, expected) equality the row imposes: a letter repeated from earlier.
 
-    The subject fixes letters first, then the arguments in order. A pinned
+    The subject fixes letters first, then the arguments in order (for a class
+    method, in reverse order). A pinned
     relation's coordinate frame is its reference orientation frame: one letter,
     one constraint, named after the slot it is compared with.
     """
     earlier: list[tuple[str, Pattern]] = []
+    args = list(r.args)
     if r.subject is not None:
         earlier.append(("self", r.subject))
+    else:
+        # a class method: the contract writes "P.body = O.body", "L.body = W.body",
+        # the first argument on the given side, so the last one fixes the letters
+        args.reverse()
     found = []
-    for name, pattern in r.args:
+    for name, pattern in args:
         for slot, letter in zip(SLOTS[pattern.kind], pattern.letters, strict=False):
             if pattern.kind in PINNED and slot == "coord_frame":
                 continue

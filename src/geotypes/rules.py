@@ -643,8 +643,8 @@ _ROWS: list[Operation] = [
         "PoseCoord",
         "from_position_orientation",
         "position: PositionCoord, orientation: OrientationCoord",
-        "orientation.body = position.body; orientation.ref_body = position.ref_body; "
-        "orientation.coord_frame = position.coord_frame",
+        "position.body = orientation.body; position.ref_body = orientation.ref_body; "
+        "position.coord_frame = orientation.coord_frame",
         (
             "PoseCoord",
             "position.point, orientation.orientation_frame, position.body, position.ref_point, "
@@ -756,8 +756,8 @@ _ROWS: list[Operation] = [
         "TwistCoord",
         "from_velocities",
         "linear: LinearVelocityCoord, angular: AngularVelocityCoord",
-        "angular.body = linear.body; angular.ref_body = linear.ref_body; "
-        "angular.coord_frame = linear.coord_frame",
+        "linear.body = angular.body; linear.ref_body = angular.ref_body; "
+        "linear.coord_frame = angular.coord_frame",
         (
             "TwistCoord",
             "linear.point, linear.body, linear.ref_body, linear.coord_frame",
@@ -865,8 +865,8 @@ _ROWS: list[Operation] = [
         "WrenchCoord",
         "from_force_torque",
         "force: ForceCoord, torque: TorqueCoord",
-        "torque.body = force.body; torque.ref_body = force.ref_body; "
-        "torque.coord_frame = force.coord_frame",
+        "force.body = torque.body; force.ref_body = torque.ref_body; "
+        "force.coord_frame = torque.coord_frame",
         ("WrenchCoord", "torque.point, force.body, force.ref_body, force.coord_frame"),
         "stack_pair",
         "Assemble a wrench from a force and the torque about the wrench's point.",

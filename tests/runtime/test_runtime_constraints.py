@@ -112,8 +112,8 @@ def test_the_seed_papers_change_point_example() -> None:
                 PositionCoord("e", "C", "f", "D", "b", [1, 2, 3]),
                 OrientationCoord("a", "C", "b", "X", "b", I3),
             ),
-            "PoseCoord.from_position_orientation: the reference body of the argument 'orientation' "
-            'must equal the reference body of the argument \'position\' (expected "D", given "X")',
+            "PoseCoord.from_position_orientation: the reference body of the argument 'position' "
+            'must equal the reference body of the argument \'orientation\' (expected "X", given "D")',
             "geo-body",
         ),
         (

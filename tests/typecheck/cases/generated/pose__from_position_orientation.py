@@ -12,15 +12,15 @@ def correct() -> None:
     reveal_type(Pose.from_position_orientation(position, orientation))
 
 
-def broken_orientation_body() -> None:
-    position = Position("e", "C", "f", "D")
-    orientation = Orientation("a", "Q", "b", "D")
-    # E[geo-body]: Pose.from_position_orientation: the body of the argument 'orientation' must equal the body of the argument 'position' (expected "C", given "Q")
+def broken_position_body() -> None:
+    position = Position("e", "Q", "f", "D")
+    orientation = Orientation("a", "C", "b", "D")
+    # E[geo-body]: Pose.from_position_orientation: the body of the argument 'position' must equal the body of the argument 'orientation' (expected "C", given "Q")
     Pose.from_position_orientation(position, orientation)
 
 
-def broken_orientation_ref_body() -> None:
-    position = Position("e", "C", "f", "D")
-    orientation = Orientation("a", "C", "b", "Q")
-    # E[geo-body]: Pose.from_position_orientation: the reference body of the argument 'orientation' must equal the reference body of the argument 'position' (expected "D", given "Q")
+def broken_position_ref_body() -> None:
+    position = Position("e", "C", "f", "Q")
+    orientation = Orientation("a", "C", "b", "D")
+    # E[geo-body]: Pose.from_position_orientation: the reference body of the argument 'position' must equal the reference body of the argument 'orientation' (expected "D", given "Q")
     Pose.from_position_orientation(position, orientation)

@@ -12,22 +12,22 @@ def correct() -> None:
     reveal_type(PoseCoord.from_position_orientation(position, orientation))
 
 
-def broken_orientation_body() -> None:
-    position = PositionCoord("e", "C", "f", "D", "b", [0.1, 0.2, 0.3])
-    orientation = OrientationCoord("a", "Q", "b", "D", "b", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
-    # E[geo-body]: PoseCoord.from_position_orientation: the body of the argument 'orientation' must equal the body of the argument 'position' (expected "C", given "Q")
+def broken_position_body() -> None:
+    position = PositionCoord("e", "Q", "f", "D", "b", [0.1, 0.2, 0.3])
+    orientation = OrientationCoord("a", "C", "b", "D", "b", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    # E[geo-body]: PoseCoord.from_position_orientation: the body of the argument 'position' must equal the body of the argument 'orientation' (expected "C", given "Q")
     PoseCoord.from_position_orientation(position, orientation)
 
 
-def broken_orientation_coord_frame() -> None:
-    position = PositionCoord("e", "C", "f", "D", "b", [0.1, 0.2, 0.3])
-    orientation = OrientationCoord("a", "C", "w", "D", "w", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
-    # E[geo-coord-frame]: PoseCoord.from_position_orientation: the coordinate frame of the argument 'orientation' must equal the coordinate frame of the argument 'position' (expected "b", given "w")
+def broken_position_ref_body() -> None:
+    position = PositionCoord("e", "C", "f", "Q", "b", [0.1, 0.2, 0.3])
+    orientation = OrientationCoord("a", "C", "b", "D", "b", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    # E[geo-body]: PoseCoord.from_position_orientation: the reference body of the argument 'position' must equal the reference body of the argument 'orientation' (expected "D", given "Q")
     PoseCoord.from_position_orientation(position, orientation)
 
 
-def broken_orientation_ref_body() -> None:
-    position = PositionCoord("e", "C", "f", "D", "b", [0.1, 0.2, 0.3])
-    orientation = OrientationCoord("a", "C", "b", "Q", "b", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
-    # E[geo-body]: PoseCoord.from_position_orientation: the reference body of the argument 'orientation' must equal the reference body of the argument 'position' (expected "D", given "Q")
+def broken_position_coord_frame() -> None:
+    position = PositionCoord("e", "C", "f", "D", "w", [0.1, 0.2, 0.3])
+    orientation = OrientationCoord("a", "C", "b", "D", "b", [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    # E[geo-coord-frame]: PoseCoord.from_position_orientation: the coordinate frame of the argument 'position' must equal the coordinate frame of the argument 'orientation' (expected "b", given "w")
     PoseCoord.from_position_orientation(position, orientation)

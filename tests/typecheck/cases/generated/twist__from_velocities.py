@@ -12,15 +12,15 @@ def correct() -> None:
     reveal_type(Twist.from_velocities(linear, angular))
 
 
-def broken_angular_body() -> None:
-    linear = LinearVelocity("e", "C", "D")
-    angular = AngularVelocity("Q", "D")
-    # E[geo-body]: Twist.from_velocities: the body of the argument 'angular' must equal the body of the argument 'linear' (expected "C", given "Q")
+def broken_linear_body() -> None:
+    linear = LinearVelocity("e", "Q", "D")
+    angular = AngularVelocity("C", "D")
+    # E[geo-body]: Twist.from_velocities: the body of the argument 'linear' must equal the body of the argument 'angular' (expected "C", given "Q")
     Twist.from_velocities(linear, angular)
 
 
-def broken_angular_ref_body() -> None:
-    linear = LinearVelocity("e", "C", "D")
-    angular = AngularVelocity("C", "Q")
-    # E[geo-body]: Twist.from_velocities: the reference body of the argument 'angular' must equal the reference body of the argument 'linear' (expected "D", given "Q")
+def broken_linear_ref_body() -> None:
+    linear = LinearVelocity("e", "C", "Q")
+    angular = AngularVelocity("C", "D")
+    # E[geo-body]: Twist.from_velocities: the reference body of the argument 'linear' must equal the reference body of the argument 'angular' (expected "D", given "Q")
     Twist.from_velocities(linear, angular)

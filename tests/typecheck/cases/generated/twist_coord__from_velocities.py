@@ -12,22 +12,22 @@ def correct() -> None:
     reveal_type(TwistCoord.from_velocities(linear, angular))
 
 
-def broken_angular_body() -> None:
-    linear = LinearVelocityCoord("e", "C", "D", "r", [0.4, 0.5, 0.6])
-    angular = AngularVelocityCoord("Q", "D", "r", [0.7, 0.8, 0.9])
-    # E[geo-body]: TwistCoord.from_velocities: the body of the argument 'angular' must equal the body of the argument 'linear' (expected "C", given "Q")
+def broken_linear_body() -> None:
+    linear = LinearVelocityCoord("e", "Q", "D", "r", [0.4, 0.5, 0.6])
+    angular = AngularVelocityCoord("C", "D", "r", [0.7, 0.8, 0.9])
+    # E[geo-body]: TwistCoord.from_velocities: the body of the argument 'linear' must equal the body of the argument 'angular' (expected "C", given "Q")
     TwistCoord.from_velocities(linear, angular)
 
 
-def broken_angular_ref_body() -> None:
-    linear = LinearVelocityCoord("e", "C", "D", "r", [0.4, 0.5, 0.6])
-    angular = AngularVelocityCoord("C", "Q", "r", [0.7, 0.8, 0.9])
-    # E[geo-body]: TwistCoord.from_velocities: the reference body of the argument 'angular' must equal the reference body of the argument 'linear' (expected "D", given "Q")
+def broken_linear_ref_body() -> None:
+    linear = LinearVelocityCoord("e", "C", "Q", "r", [0.4, 0.5, 0.6])
+    angular = AngularVelocityCoord("C", "D", "r", [0.7, 0.8, 0.9])
+    # E[geo-body]: TwistCoord.from_velocities: the reference body of the argument 'linear' must equal the reference body of the argument 'angular' (expected "D", given "Q")
     TwistCoord.from_velocities(linear, angular)
 
 
-def broken_angular_coord_frame() -> None:
-    linear = LinearVelocityCoord("e", "C", "D", "r", [0.4, 0.5, 0.6])
-    angular = AngularVelocityCoord("C", "D", "w", [0.7, 0.8, 0.9])
-    # E[geo-coord-frame]: TwistCoord.from_velocities: the coordinate frame of the argument 'angular' must equal the coordinate frame of the argument 'linear' (expected "r", given "w")
+def broken_linear_coord_frame() -> None:
+    linear = LinearVelocityCoord("e", "C", "D", "w", [0.4, 0.5, 0.6])
+    angular = AngularVelocityCoord("C", "D", "r", [0.7, 0.8, 0.9])
+    # E[geo-coord-frame]: TwistCoord.from_velocities: the coordinate frame of the argument 'linear' must equal the coordinate frame of the argument 'angular' (expected "r", given "w")
     TwistCoord.from_velocities(linear, angular)

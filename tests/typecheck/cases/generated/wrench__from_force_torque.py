@@ -12,15 +12,15 @@ def correct() -> None:
     reveal_type(Wrench.from_force_torque(force, torque))
 
 
-def broken_torque_body() -> None:
-    force = Force("C", "D")
-    torque = Torque("e", "Q", "D")
-    # E[geo-body]: Wrench.from_force_torque: the body of the argument 'torque' must equal the body of the argument 'force' (expected "C", given "Q")
+def broken_force_body() -> None:
+    force = Force("Q", "D")
+    torque = Torque("e", "C", "D")
+    # E[geo-body]: Wrench.from_force_torque: the body of the argument 'force' must equal the body of the argument 'torque' (expected "C", given "Q")
     Wrench.from_force_torque(force, torque)
 
 
-def broken_torque_ref_body() -> None:
-    force = Force("C", "D")
-    torque = Torque("e", "C", "Q")
-    # E[geo-body]: Wrench.from_force_torque: the reference body of the argument 'torque' must equal the reference body of the argument 'force' (expected "D", given "Q")
+def broken_force_ref_body() -> None:
+    force = Force("C", "Q")
+    torque = Torque("e", "C", "D")
+    # E[geo-body]: Wrench.from_force_torque: the reference body of the argument 'force' must equal the reference body of the argument 'torque' (expected "D", given "Q")
     Wrench.from_force_torque(force, torque)

@@ -12,22 +12,22 @@ def correct() -> None:
     reveal_type(WrenchCoord.from_force_torque(force, torque))
 
 
-def broken_torque_body() -> None:
-    force = ForceCoord("C", "D", "r", [1.0, 2.0, 3.0])
-    torque = TorqueCoord("e", "Q", "D", "r", [0.3, 0.2, 0.1])
-    # E[geo-body]: WrenchCoord.from_force_torque: the body of the argument 'torque' must equal the body of the argument 'force' (expected "C", given "Q")
+def broken_force_body() -> None:
+    force = ForceCoord("Q", "D", "r", [1.0, 2.0, 3.0])
+    torque = TorqueCoord("e", "C", "D", "r", [0.3, 0.2, 0.1])
+    # E[geo-body]: WrenchCoord.from_force_torque: the body of the argument 'force' must equal the body of the argument 'torque' (expected "C", given "Q")
     WrenchCoord.from_force_torque(force, torque)
 
 
-def broken_torque_ref_body() -> None:
-    force = ForceCoord("C", "D", "r", [1.0, 2.0, 3.0])
-    torque = TorqueCoord("e", "C", "Q", "r", [0.3, 0.2, 0.1])
-    # E[geo-body]: WrenchCoord.from_force_torque: the reference body of the argument 'torque' must equal the reference body of the argument 'force' (expected "D", given "Q")
+def broken_force_ref_body() -> None:
+    force = ForceCoord("C", "Q", "r", [1.0, 2.0, 3.0])
+    torque = TorqueCoord("e", "C", "D", "r", [0.3, 0.2, 0.1])
+    # E[geo-body]: WrenchCoord.from_force_torque: the reference body of the argument 'force' must equal the reference body of the argument 'torque' (expected "D", given "Q")
     WrenchCoord.from_force_torque(force, torque)
 
 
-def broken_torque_coord_frame() -> None:
-    force = ForceCoord("C", "D", "r", [1.0, 2.0, 3.0])
-    torque = TorqueCoord("e", "C", "D", "w", [0.3, 0.2, 0.1])
-    # E[geo-coord-frame]: WrenchCoord.from_force_torque: the coordinate frame of the argument 'torque' must equal the coordinate frame of the argument 'force' (expected "r", given "w")
+def broken_force_coord_frame() -> None:
+    force = ForceCoord("C", "D", "w", [1.0, 2.0, 3.0])
+    torque = TorqueCoord("e", "C", "D", "r", [0.3, 0.2, 0.1])
+    # E[geo-coord-frame]: WrenchCoord.from_force_torque: the coordinate frame of the argument 'force' must equal the coordinate frame of the argument 'torque' (expected "r", given "w")
     WrenchCoord.from_force_torque(force, torque)
