@@ -31,3 +31,7 @@ class SemanticError(ValueError):
         self.operation = operation
         self.expected = expected
         self.given = given
+
+
+# Shown as geotypes.SemanticError in tracebacks: the public name, not this module.
+SemanticError.__module__ = "geotypes"
