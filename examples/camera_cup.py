@@ -1,0 +1,85 @@
+"""A camera on a robot arm locates a cup, in the world frame.
+
+The chain of poses, each "(point, [orientation frame])|body w.r.t. (reference
+point, [reference orientation frame])|reference body", in the reference frame:
+
+    world <- base        where the robot stands (a fixed mounting)
+    base  <- link1       joint 1: a rotation about z (the waist)
+    link1 <- link2       joint 2: a rotation about y (the shoulder)
+    link2 <- flange      joint 3: a rotation about y (the elbow), then the forearm
+    flange <- camera     hand-eye calibration: the pose of the camera w.r.t. the flange
+
+``X.compose(Y)`` chains "C w.r.t. D" with "D w.r.t. E" into "C w.r.t. E", so the
+chain is read from the camera outwards. The camera measures the cup's position
+w.r.t. its own point, in its own frame; ``transform`` maps it into the world
+frame. For the grasp, the inverse of the flange's pose gives the cup w.r.t. the
+flange. No annotations: the names given to the constructors are the types.
+"""
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geotypes import PoseCoord, PositionCoord
+
+
+def homogeneous(axis: str, angle: float, offset: tuple[float, float, float]) -> NDArray[np.float64]:
+    """[R p; 0 1] with R a rotation of ``angle`` radians about ``axis`` ("y" or "z")."""
+    c, s = np.cos(angle), np.sin(angle)
+    rotation = {
+        "y": [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        "z": [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    }[axis]
+    t = np.eye(4)
+    t[:3, :3] = rotation
+    t[:3, 3] = offset
+    return t
+
+
+# The robot's base, bolted to the floor 1 m along x of the world frame.
+base_wrt_world = PoseCoord(
+    "b", "b", "Base", "w", "w", "World", "w", homogeneous("z", 0.0, (1.0, 0.0, 0.0))
+)
+
+# Forward kinematics for the joint angles read from the encoders (radians).
+q1, q2, q3 = np.pi / 6, -np.pi / 8, np.pi / 3
+link1_wrt_base = PoseCoord(
+    "j1", "j1", "Link1", "b", "b", "Base", "b", homogeneous("z", q1, (0.0, 0.0, 0.30))
+)
+link2_wrt_link1 = PoseCoord(
+    "j2", "j2", "Link2", "j1", "j1", "Link1", "j1", homogeneous("y", q2, (0.0, 0.0, 0.20))
+)
+flange_wrt_link2 = PoseCoord(
+    "f", "f", "Flange", "j2", "j2", "Link2", "j2", homogeneous("y", q3, (0.45, 0.0, 0.0))
+)
+flange_wrt_base = flange_wrt_link2.compose(link2_wrt_link1).compose(link1_wrt_base)
+flange_wrt_world = flange_wrt_base.compose(base_wrt_world)
+
+# Hand-eye calibration: the camera, 5 cm off the flange, looking along the
+# flange's x axis (its z, the optical axis, is the flange's x).
+camera_wrt_flange = PoseCoord(
+    "c",
+    "c",
+    "Camera",
+    "f",
+    "f",
+    "Flange",
+    "f",
+    [[0.0, 0.0, 1.0, 0.05], [0.0, 1.0, 0.0, 0.0], [-1.0, 0.0, 0.0, 0.04], [0.0, 0.0, 0.0, 1.0]],
+)
+camera_wrt_world = camera_wrt_flange.compose(flange_wrt_world)
+
+# The camera sees the cup's centre 0.6 m ahead, slightly left of and below its point.
+cup_wrt_camera = PositionCoord("cup", "Cup", "c", "Camera", "c", [-0.05, 0.10, 0.60])
+
+# Where is the cup in the world? Map the measurement through the camera's pose.
+cup_wrt_world = camera_wrt_world.transform(cup_wrt_camera)
+
+# And relative to the gripper, for the grasp: through the inverse of the flange's pose.
+world_wrt_flange = flange_wrt_world.inverse()
+cup_wrt_flange = world_wrt_flange.transform(cup_wrt_world)
+
+np.set_printoptions(precision=3, suppress=True)
+print("flange w.r.t. world:\n", np.asarray(flange_wrt_world))
+print("cup w.r.t. world:", cup_wrt_world)
+print("cup w.r.t. flange:", cup_wrt_flange)
+print(f"distance flange-cup: {np.linalg.norm(np.asarray(cup_wrt_flange)):.3f} m")

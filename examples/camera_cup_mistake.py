@@ -1,0 +1,82 @@
+"""A camera on a robot arm locates a cup, with the hand-eye calibration the wrong way round.
+
+Same chain as camera_cup.py, but the calibration toolbox reports the pose of
+the *flange* w.r.t. the *camera* (the tool's "camera-to-gripper" convention),
+and the script composes it as if it were the pose of the camera w.r.t. the
+flange. ``X.compose(Y)`` needs Y to start where X ends: the reference of
+``flange_wrt_camera`` is the camera's (c,[c])|Camera, but ``flange_wrt_world``
+starts at the flange's (f,[f])|Flange. The numbers would compose silently into
+a wrong cup position; mypy with the geotypes plugin rejects the line (point,
+orientation frame and body all differ), and run anyway it raises the first of
+the same messages. The fix: ``flange_wrt_camera.inverse().compose(...)``.
+"""
+
+import numpy as np
+from numpy.typing import NDArray
+
+from geotypes import PoseCoord, PositionCoord
+
+
+def homogeneous(axis: str, angle: float, offset: tuple[float, float, float]) -> NDArray[np.float64]:
+    """[R p; 0 1] with R a rotation of ``angle`` radians about ``axis`` ("y" or "z")."""
+    c, s = np.cos(angle), np.sin(angle)
+    rotation = {
+        "y": [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]],
+        "z": [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]],
+    }[axis]
+    t = np.eye(4)
+    t[:3, :3] = rotation
+    t[:3, 3] = offset
+    return t
+
+
+# The robot's base, bolted to the floor 1 m along x of the world frame.
+base_wrt_world = PoseCoord(
+    "b", "b", "Base", "w", "w", "World", "w", homogeneous("z", 0.0, (1.0, 0.0, 0.0))
+)
+
+# Forward kinematics for the joint angles read from the encoders (radians).
+q1, q2, q3 = np.pi / 6, -np.pi / 8, np.pi / 3
+link1_wrt_base = PoseCoord(
+    "j1", "j1", "Link1", "b", "b", "Base", "b", homogeneous("z", q1, (0.0, 0.0, 0.30))
+)
+link2_wrt_link1 = PoseCoord(
+    "j2", "j2", "Link2", "j1", "j1", "Link1", "j1", homogeneous("y", q2, (0.0, 0.0, 0.20))
+)
+flange_wrt_link2 = PoseCoord(
+    "f", "f", "Flange", "j2", "j2", "Link2", "j2", homogeneous("y", q3, (0.45, 0.0, 0.0))
+)
+flange_wrt_base = flange_wrt_link2.compose(link2_wrt_link1).compose(link1_wrt_base)
+flange_wrt_world = flange_wrt_base.compose(base_wrt_world)
+
+# Hand-eye calibration, as the toolbox reports it: the flange w.r.t. the camera.
+flange_wrt_camera = PoseCoord(
+    "f",
+    "f",
+    "Flange",
+    "c",
+    "c",
+    "Camera",
+    "c",
+    [[0.0, 0.0, -1.0, 0.04], [0.0, 1.0, 0.0, 0.0], [1.0, 0.0, 0.0, -0.05], [0.0, 0.0, 0.0, 1.0]],
+)
+# The mistake: used as if it were the camera w.r.t. the flange.
+camera_wrt_world = flange_wrt_camera.compose(
+    flange_wrt_world  # expect: geo-point, geo-orientation-frame, geo-body
+)
+
+# The camera sees the cup's centre 0.6 m ahead, slightly left of and below its point.
+cup_wrt_camera = PositionCoord("cup", "Cup", "c", "Camera", "c", [-0.05, 0.10, 0.60])
+
+# Where is the cup in the world? Map the measurement through the camera's pose.
+cup_wrt_world = camera_wrt_world.transform(cup_wrt_camera)
+
+# And relative to the gripper, for the grasp: through the inverse of the flange's pose.
+world_wrt_flange = flange_wrt_world.inverse()
+cup_wrt_flange = world_wrt_flange.transform(cup_wrt_world)
+
+np.set_printoptions(precision=3, suppress=True)
+print("flange w.r.t. world:\n", np.asarray(flange_wrt_world))
+print("cup w.r.t. world:", cup_wrt_world)
+print("cup w.r.t. flange:", cup_wrt_flange)
+print(f"distance flange-cup: {np.linalg.norm(np.asarray(cup_wrt_flange)):.3f} m")
