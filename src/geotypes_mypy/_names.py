@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from mypy.types import (
+    AnyType,
     Instance,
     LiteralType,
     ProperType,
@@ -34,8 +35,20 @@ class Names:
     def shown(self) -> str:
         """The names as messages show them: ``"e"`` or ``"e" | "f"``; else the type."""
         if self.values is None:
-            return str(self.type)
+            return _short(self.type)
         return " | ".join(f'"{value}"' for value in sorted(self.values))
+
+
+def _short(typ: Type) -> str:
+    """A non-literal slot type by its short name (``str``, ``Any``, ``T``), as in code."""
+    proper = get_proper_type(typ)
+    if isinstance(proper, Instance):
+        return proper.type.name
+    if isinstance(proper, AnyType):
+        return "Any"
+    if isinstance(proper, TypeVarType):
+        return proper.name
+    return str(proper)
 
 
 def literal_of(typ: Type) -> ProperType:

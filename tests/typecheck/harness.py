@@ -93,8 +93,11 @@ def run_mypy(paths: list[Path], *extra: str, cache_dir: Path) -> dict[Path, list
         if match is None:
             raise AssertionError(f"unexpected mypy output: {text!r}")
         path = Path(match["path"]).resolve()
+        message = match["message"]
+        if message.startswith("Revealed type is"):
+            message = message.replace("builtins.", "")  # mypy < 2 spells builtins out
         result.setdefault(path, []).append(
-            Diagnostic(int(match["line"]), match["severity"], match["message"], match["code"])
+            Diagnostic(int(match["line"]), match["severity"], message, match["code"])
         )
     return result
 
