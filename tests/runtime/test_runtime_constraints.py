@@ -113,7 +113,8 @@ def test_the_seed_papers_change_point_example() -> None:
                 OrientationCoord("a", "C", "b", "X", "b", I3),
             ),
             "PoseCoord.from_position_orientation: the reference body of the argument 'position' "
-            'must equal the reference body of the argument \'orientation\' (expected "X", given "D")',
+            "must equal the reference body of the argument 'orientation' "
+            '(expected "X", given "D")',
             "geo-body",
         ),
         (
