@@ -37,3 +37,17 @@ def plugin(version: str) -> type[Plugin]:
     from geotypes_mypy._plugin import GeotypesPlugin
 
     return GeotypesPlugin
+
+
+def __getattr__(name: str) -> str:
+    """``__version__``: the release and a fingerprint of the sources and settings.
+
+    Computed afresh on each look-up, so mypy's daemon, which compares it between
+    runs, restarts after an edit of the rules table or of ``[tool.geotypes]``
+    (see ``geotypes_mypy._config.fingerprint``).
+    """
+    if name == "__version__":
+        from geotypes_mypy._config import fingerprint
+
+        return f"0.1.0+{fingerprint()}"
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from typing import Any, TypeVar
 
 from mypy.nodes import TypeInfo
+from mypy.options import Options
 from mypy.plugin import (
     AttributeContext,
     FunctionContext,
@@ -23,6 +24,7 @@ from mypy.plugin import (
 from mypy.types import CallableType, Instance, Type, get_proper_type
 
 from geotypes.rules import OPERATIONS, RELATIONS, TABLE_HASH, Operation, Relation
+from geotypes_mypy import _config
 from geotypes_mypy._codes import PLUGIN
 from geotypes_mypy._construct import constructed
 from geotypes_mypy._operations import (
@@ -168,9 +170,18 @@ class GeotypesPlugin(Plugin):
 
         return _guarded(hook, _default_return, f"{relation}.{method}")
 
+    def __init__(self, options: Options) -> None:
+        super().__init__(options)
+        # [tool.geotypes] beside mypy's configuration (see _config); exits if invalid.
+        self.settings = _config.load_or_exit(options.config_file)
+
     def report_config_data(self, ctx: ReportConfigContext) -> Any:
-        """The table's fingerprint: editing the rules invalidates mypy's cache."""
-        return {"geotypes_rules": TABLE_HASH, "geotypes_mypy": __version__}
+        """The table's fingerprint and the settings: editing either invalidates mypy's cache."""
+        return {
+            "geotypes_rules": TABLE_HASH,
+            "geotypes_mypy": __version__,
+            "geotypes_settings": self.settings.as_data(),
+        }
 
 
 def _constructor(relation: Relation) -> Callable[[FunctionContext | MethodContext], Type]:
