@@ -1,0 +1,112 @@
+"""The pre-commit hook, end to end: the real pre-commit on a scratch git repository.
+
+This repository's working tree is committed as it is into a scratch hook
+repository (so the test checks the hook file and package being tested, committed
+or not), and a user's repository points its ``.pre-commit-config.yaml`` at it by
+path and commit. pre-commit clones it and pip-installs it, with its dependencies
+from the package index, into the hook's environment; ``git commit`` then runs
+mypy with the plugin: refused on the seed's mistake, with the paper's message,
+accepted on the correct file.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tests.integration.tools import (
+    CORRECT,
+    MISTAKE,
+    ROOT,
+    SEED_MESSAGE,
+    clean_env,
+    module_available,
+    mypy_config,
+    run,
+)
+
+#: First commit: pre-commit builds the hook environment (pip install of geotypes).
+INSTALL_TIMEOUT = 900
+
+
+def git_env(home: Path) -> dict[str, str]:
+    gitconfig = home / "gitconfig"
+    gitconfig.write_text(
+        "[user]\n\tname = Test\n\temail = test@example.invalid\n[init]\n\tdefaultBranch = main\n",
+        encoding="utf-8",
+    )
+    return clean_env(
+        GIT_CONFIG_GLOBAL=str(gitconfig),
+        GIT_CONFIG_NOSYSTEM="1",
+        PRE_COMMIT_HOME=str(home / "pre-commit-cache"),
+    )
+
+
+def snapshot_of_working_tree(destination: Path, env: dict[str, str]) -> str:
+    """Commit this working tree's files (tracked and new, not ignored) in a new repository."""
+    listed = run(
+        ["git", "ls-files", "-z", "--cached", "--others", "--exclude-standard"],
+        cwd=ROOT,
+        timeout=60,
+        env=env,
+    )
+    if listed.returncode != 0:
+        pytest.skip(f"not a git checkout: {listed.stderr.strip()}")
+    destination.mkdir()
+    for name in filter(None, listed.stdout.split("\0")):
+        source = ROOT / name
+        if source.is_file():
+            (destination / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(source, destination / name)
+    run(["git", "init", "-q"], cwd=destination, timeout=60, env=env, check=True)
+    run(["git", "add", "-A"], cwd=destination, timeout=60, env=env, check=True)
+    run(["git", "commit", "-q", "-m", "snapshot"], cwd=destination, timeout=60, env=env, check=True)
+    head = run(["git", "rev-parse", "HEAD"], cwd=destination, timeout=60, env=env, check=True)
+    return head.stdout.strip()
+
+
+def commit(repo: Path, env: dict[str, str], message: str) -> subprocess.CompletedProcess[str]:
+    run(["git", "add", "-A"], cwd=repo, timeout=60, env=env, check=True)
+    return run(["git", "commit", "-m", message], cwd=repo, timeout=INSTALL_TIMEOUT, env=env)
+
+
+def test_hook_refuses_the_seed_mistake_and_accepts_the_correct_file(tmp_path: Path) -> None:
+    module_available("pre_commit", "pre-commit")
+    assert (ROOT / ".pre-commit-hooks.yaml").is_file()
+    env = git_env(tmp_path)
+    rev = snapshot_of_working_tree(tmp_path / "geotypes", env)
+
+    user = tmp_path / "user"
+    user.mkdir()
+    run(["git", "init", "-q"], cwd=user, timeout=60, env=env, check=True)
+    mypy_config(user)
+    (user / ".pre-commit-config.yaml").write_text(
+        "repos:\n"
+        f"  - repo: {tmp_path / 'geotypes'}\n"
+        f"    rev: {rev}\n"
+        "    hooks:\n"
+        "      - id: geotypes\n",
+        encoding="utf-8",
+    )
+    run([sys.executable, "-m", "pre_commit", "install"], cwd=user, timeout=120, env=env, check=True)
+
+    (user / "motion.py").write_text(MISTAKE.read_text(encoding="utf-8"), encoding="utf-8")
+    refused = commit(user, env, "the seed's mistake")
+    output = refused.stdout + refused.stderr
+    assert refused.returncode != 0, output
+    assert f"motion.py:14: error: {SEED_MESSAGE}  [geo-point]" in output, output
+    assert "Failed" in output, output
+    head = run(["git", "rev-parse", "--verify", "-q", "HEAD"], cwd=user, timeout=60, env=env)
+    assert head.returncode != 0, "the mistaken commit was made"
+
+    (user / "motion.py").write_text(CORRECT.read_text(encoding="utf-8"), encoding="utf-8")
+    accepted = commit(user, env, "the seed, done right")
+    output = accepted.stdout + accepted.stderr
+    assert accepted.returncode == 0, output
+    assert "Passed" in output, output
+    log = run(["git", "log", "--format=%s"], cwd=user, timeout=60, env=env, check=True)
+    assert log.stdout.split("\n")[0] == "the seed, done right"
