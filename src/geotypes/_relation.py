@@ -13,13 +13,18 @@ kernel ``_kernels.<Operation.kernel>``. Each method is generated once as plain
 Python source (as ``dataclasses`` does) so that a call costs a few attribute
 reads and comparisons on top of the kernel; results of valid operands are built
 without validating their numbers again.
+
+A coordinate relation may hold a *batch*: one set of names and numbers with
+leading axes, e.g. shape (N, 4, 4) for N poses. The names are checked once per
+operation, whatever the batch; the kernels broadcast like numpy. ``len``,
+indexing and iteration run over the first batch axis and keep the names.
 """
 
 from __future__ import annotations
 
 import sys
 import types
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from typing import Any, ClassVar, Final, NoReturn
 
 import numpy as np
@@ -104,7 +109,56 @@ class CoordRelation(Relation):
 
     def __repr__(self) -> str:
         names = ", ".join(map(repr, self._names))
-        return f"{type(self).__name__}({names}, {self._numbers.tolist()!r})"
+        if not self.batch_shape:
+            return f"{type(self).__name__}({names}, {self._numbers.tolist()!r})"
+        numbers = np.array2string(self._numbers, separator=", ", threshold=64)
+        return f"{type(self).__name__}({names}, {numbers})"
+
+    # ------------------------------------------------------------- batches
+
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The leading axes of the numbers: ``()`` for a single relation, ``(N,)`` for N."""
+        numbers = self._numbers
+        return numbers.shape[: numbers.ndim - len(self._row.shape or ())]
+
+    def __len__(self) -> int:
+        """The length of the first batch axis; TypeError for a single relation."""
+        shape = self.batch_shape
+        if not shape:
+            raise TypeError(f"len() of a single {type(self).__name__} (it is not a batch)")
+        return shape[0]
+
+    def __bool__(self) -> bool:
+        """Always true, like any object: ``__len__`` must not make a single relation falsy."""
+        return True
+
+    def __getitem__(self, index: object) -> CoordRelation:
+        """An element or a sub-batch, with the same names: numpy indexing of the batch axes."""
+        shape = self.batch_shape
+        if not shape:
+            raise IndexError(f"a single {type(self).__name__} cannot be indexed (it is not a batch)")
+        key = index if isinstance(index, tuple) else (index,)
+        core = (slice(None),) * (self._numbers.ndim - len(shape))
+        if not any(part is Ellipsis for part in key):
+            key = (*key, Ellipsis)
+        self._numbers.flags.writeable = False  # a view must not write through
+        try:
+            numbers = self._numbers[(*key, *core)]
+        except IndexError as error:
+            raise IndexError(
+                f"{type(self).__name__}: index {index!r} does not fit the batch shape {shape} "
+                f"({error})"
+            ) from None
+        result = _new(type(self))
+        _set_names(result, self._names)
+        _set_numbers(result, numbers)
+        return result
+
+    def __iter__(self) -> Iterator[CoordRelation]:
+        """The elements along the first batch axis; TypeError for a single relation."""
+        for index in range(len(self)):
+            yield self[index]
 
 
 # --------------------------------------------------------------------------
@@ -155,9 +209,10 @@ def _join_components(row: rules.Relation, numbers: object, parts: dict[str, obje
         return numbers
     if numbers is None and len(given) == 2:
         halves = [
-            _validate.check_array(row.name, name, (3,), parts[name]) for name in row.components
+            _validate.check_array(row.name, name, (3,), parts[name], batch=True)
+            for name in row.components
         ]
-        return np.concatenate(halves)
+        return _kernels.stack_pair(*halves)
     raise TypeError(
         f"{row.name}: give either numbers (a 6-vector [{first}; {second}]) or both "
         f"{first}= and {second}= (3-vectors), not {' and '.join(given) or 'neither'}"
@@ -231,6 +286,29 @@ def _violation(op: rules.Operation, index: int, names: tuple[tuple[str, ...], ..
     raise error
 
 
+def _broadcast_error(op: rules.Operation, arrays: tuple[NDArray[np.float64], ...]) -> None:
+    """Raise a clear ValueError if the operands' batch shapes do not broadcast."""
+    shapes = []
+    for operand, numbers in zip(op.operands, arrays, strict=True):
+        core = len(rules.RELATIONS[op.operand_kind(operand)].shape or ())
+        shapes.append(numbers.shape[: numbers.ndim - core])
+    try:
+        np.broadcast_shapes(*shapes)
+    except ValueError:
+        described = ", ".join(f"{o} {s}" for o, s in zip(op.operands, shapes, strict=True))
+        raise ValueError(
+            f"{op.label}: the batch shapes do not broadcast ({described}): give a single "
+            "relation, or batches of the same (or broadcastable) shape"
+        ) from None
+
+
+def _scalar_or_array(value: NDArray[np.float64]) -> float | NDArray[np.float64]:
+    """A float for a single result, an array of floats for a batch."""
+    if value.ndim == 0:
+        return float(value)
+    return value
+
+
 def _compile_operation(
     op: rules.Operation, classes: Mapping[str, type[Relation]]
 ) -> Callable[..., object]:
@@ -243,9 +321,14 @@ def _compile_operation(
         "_kind_error": _kind_error,
         "_violation": _violation,
         "_check_real": _validate.check_real,
+        "_broadcast_error": _broadcast_error,
+        "_scalar_or_array": _scalar_or_array,
     }
     first = "cls" if op.classmethod else "self"
     lines = [f"def {op.name}({', '.join([first, *(p.name for p in op.params)])}):"]
+    if not op.classmethod:  # reached through the class, the subject can be anything
+        namespace["_K_self"] = classes[op.owner]
+        lines.append("    if not isinstance(self, _K_self): _kind_error(_op, 'self', self)")
     for param in op.params:
         if param.is_relation:
             namespace[f"_K_{param.name}"] = classes[param.kind]
@@ -268,11 +351,21 @@ def _compile_operation(
         )
     if op.kernel is not None:
         namespace["_kernel"] = getattr(_kernels, op.kernel)
-        args = [f"{operand}._numbers" for operand in op.operands]
-        args += [p.name for p in op.params if not p.is_relation]
-        numbers = f"_kernel({', '.join(args)})"
+        arrays = [f"{operand}._numbers" for operand in op.operands]
+        args = arrays + [p.name for p in op.params if not p.is_relation]
+        if len(arrays) > 1:  # batches may not broadcast: say so in the operation's words
+            lines += [
+                "    try:",
+                f"        _numbers = _kernel({', '.join(args)})",
+                "    except ValueError:",
+                f"        _broadcast_error(_op, ({', '.join(arrays)},))",
+                "        raise",
+            ]
+            numbers = "_numbers"
+        else:
+            numbers = f"_kernel({', '.join(args)})"
     if op.result.kind == "float":
-        lines.append(f"    return float({numbers})")
+        lines.append(f"    return _scalar_or_array({numbers})")
     else:
         namespace["_R"] = classes[op.result.kind]
         lines.append("    result = _new(_R)")

@@ -1,0 +1,1 @@
+"""Reliability: generated programs, verdict agreement, caches and daemon, laws, hostile numbers."""
