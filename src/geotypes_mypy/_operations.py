@@ -22,10 +22,14 @@ from mypy.typeops import make_simplified_union
 from mypy.types import (
     AnyType,
     CallableType,
+    FunctionLike,
     Instance,
+    LiteralType,
     Overloaded,
     ProperType,
+    TupleType,
     Type,
+    TypedDictType,
     TypeOfAny,
     TypeType,
     UnionType,
@@ -93,10 +97,16 @@ def _relation_views(typ: Type, kind: str) -> list[View]:
 
 def _shown_type(proper: ProperType) -> str:
     """A non-relation type as the runtime would name it (``type(x).__name__``)."""
-    if isinstance(proper, TypeType) or (isinstance(proper, CallableType) and proper.is_type_obj()):
+    if isinstance(proper, TypeType) or (isinstance(proper, FunctionLike) and proper.is_type_obj()):
         return "type"
-    if isinstance(proper, CallableType):
+    if isinstance(proper, FunctionLike):
         return "function"
+    if isinstance(proper, TupleType):  # a tuple, or a NamedTuple by its class name
+        return proper.partial_fallback.type.name
+    if isinstance(proper, LiteralType):
+        return proper.fallback.type.name
+    if isinstance(proper, TypedDictType):
+        return "dict"
     text = str(proper)
     return "NoneType" if text == "None" else text
 
@@ -299,6 +309,11 @@ def loosen_class_attribute(op: Operation, ctx: AttributeContext) -> Type:
     mypy gives such calls no signature hook, so the callable is loosened where
     it is read; the method hook then checks the call.
     """
+    checker = getattr(ctx.api, "expr_checker", None)
+    if not getattr(checker, "is_callee", True):
+        # read without a call (``method = PoseCoord.from_position_orientation``): no
+        # method hook will check a later call, so mypy's own generic check must stay
+        return ctx.default_attr_type
     callee = get_proper_type(ctx.default_attr_type)
     if isinstance(callee, CallableType):
         return loosen(op, callee)
