@@ -6,10 +6,11 @@ unless the operation is a class method), then any float parameters, and returns
 new numbers. No kernel writes into its inputs; a kernel may return a view of an
 input (the runtime never mutates numbers).
 
-Kernels accept stacks of relations (leading axes, ``...`` indexing) as well as
-single ones; single 3-vectors and matrices take fast paths (``ndarray.dot``
-and hand-written cross products), because ``np.matmul`` and ``np.cross`` carry
-a large fixed overhead on tiny arrays.
+Kernels accept batches of relations (leading axes, ``...`` indexing) as well as
+single ones, and broadcast like numpy: a batch with a single relation, or two
+batches of broadcastable shapes. Single 3-vectors and matrices take fast paths
+(``ndarray.dot`` and hand-written cross products), because ``np.matmul`` and
+``np.cross`` carry a large fixed overhead on tiny arrays.
 
 Formulas: ``shared/design/semantics.md`` (De Laet et al., IEEE RAM 2013).
 """
@@ -87,6 +88,26 @@ def _cross(a: Array, b: Array) -> Array:
     return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
 
 
+def _writable(x: Array, core: int, other: Array, other_core: int) -> Array:
+    """A writable copy of ``x`` (``core`` own trailing axes), broadcast over ``other``'s batch.
+
+    A single ``x`` with a batch ``other`` becomes a batch, so that the kernels
+    that update a copy in place broadcast like numpy.
+    """
+    lead = other.shape[: other.ndim - other_core]
+    copy: Array
+    if not lead or x.shape[: x.ndim - core] == lead:
+        copy = x.copy()
+        return copy
+    shape = (*np.broadcast_shapes(x.shape[: x.ndim - core], lead), *x.shape[x.ndim - core :])
+    if shape == x.shape:
+        copy = x.copy()
+        return copy
+    out: Array = np.empty(shape)
+    out[...] = x
+    return out
+
+
 def _pairs(x: Array) -> Array:
     """A 6-vector [u; w] seen as the two rows of a (2, 3) array (a view)."""
     return x.reshape(*x.shape[:-1], 2, 3)
@@ -148,6 +169,8 @@ def rotate_pair(x: Array, r: Array) -> Array:
 
 def stack_pair(u: Array, w: Array) -> Array:
     """[u; w]: a twist from (v, w), or a wrench from (f, t)."""
+    if u.shape != w.shape:
+        u, w = np.broadcast_arrays(u, w)
     return np.concatenate((u, w), axis=-1)
 
 
@@ -211,21 +234,21 @@ def pose_inverse(t: Array) -> Array:
 
 def pose_translate(t: Array, p: Array) -> Array:
     """[R, p + p_arg]: change of point or of reference point (p_arg in [b])."""
-    out: Array = t.copy()
+    out = _writable(t, 2, p, 1)
     out[..., :3, 3] += p
     return out
 
 
 def pose_rotate_frame(t: Array, r: Array) -> Array:
     """[R R_arg, p]: change of orientation frame."""
-    out: Array = t.copy()
+    out = _writable(t, 2, r, 2)
     out[..., :3, :3] = _matmul(t[..., :3, :3], r)
     return out
 
 
 def pose_rotate_reference(t: Array, r: Array) -> Array:
     """[R_arg R, R_arg p]: change of reference orientation frame."""
-    out: Array = t.copy()
+    out = _writable(t, 2, r, 2)
     out[..., :3, :] = _matmul(r, t[..., :3, :])
     return out
 
@@ -270,7 +293,7 @@ def pose_integrate(t: Array, twist: Array, dt: float) -> Array:
 
     Integrating over dt and then over -dt returns the start pose.
     """
-    out: Array = t.copy()
+    out = _writable(t, 2, twist, 1)
     out[..., :3, 3] += twist[..., :3] * dt
     out[..., :3, :3] = np.matmul(_exp_so3(twist[..., 3:] * dt), t[..., :3, :3])
     return out
@@ -288,7 +311,7 @@ def velocity_change_point(v: Array, p: Array, w: Array) -> Array:
 
 def twist_change_point(x: Array, p: Array) -> Array:
     """[v + w x p; w]: the twist at e2, with p the position of e2 w.r.t. e."""
-    out: Array = x.copy()
+    out = _writable(x, 1, p, 1)
     out[..., :3] += _cross(x[..., 3:], p)
     return out
 
@@ -300,7 +323,7 @@ def torque_change_point(t: Array, p: Array, f: Array) -> Array:
 
 def wrench_change_point(x: Array, p: Array) -> Array:
     """[f; t - p x f]: the wrench about e2, with p the position of e2 w.r.t. e."""
-    out: Array = x.copy()
+    out = _writable(x, 1, p, 1)
     out[..., 3:] -= _cross(p, x[..., :3])
     return out
 

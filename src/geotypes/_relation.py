@@ -137,14 +137,17 @@ class CoordRelation(Relation):
         """An element or a sub-batch, with the same names: numpy indexing of the batch axes."""
         shape = self.batch_shape
         if not shape:
-            raise IndexError(f"a single {type(self).__name__} cannot be indexed (it is not a batch)")
+            raise IndexError(
+                f"a single {type(self).__name__} cannot be indexed (it is not a batch)"
+            )
         key = index if isinstance(index, tuple) else (index,)
         core = (slice(None),) * (self._numbers.ndim - len(shape))
         if not any(part is Ellipsis for part in key):
             key = (*key, Ellipsis)
         self._numbers.flags.writeable = False  # a view must not write through
         try:
-            numbers = self._numbers[(*key, *core)]
+            full = key + core
+            numbers = self._numbers[full]
         except IndexError as error:
             raise IndexError(
                 f"{type(self).__name__}: index {index!r} does not fit the batch shape {shape} "

@@ -1,15 +1,20 @@
 """Validation of what enters a relation: names, numbers and float parameters.
 
 Numbers are copied on the way in (the caller's array is never aliased), turned
-into float64 and checked: the shape of the relation, finite values, and for
-orientations and poses a proper rotation matrix within ``ROTATION_TOLERANCE``.
-Results of operations on valid relations are not validated again.
+into float64 and checked: the shape of the relation (optionally with leading
+batch axes), finite values, and for orientations and poses a proper rotation
+matrix within the rotation tolerance (``ROTATION_TOLERANCE`` unless changed
+with ``rotation_tolerance``). Results of operations on valid relations are not
+validated again.
 """
 
 from __future__ import annotations
 
 import math
 import numbers as _numbers
+from collections.abc import Iterator
+from contextlib import contextmanager
+from contextvars import ContextVar
 from typing import Final
 
 import numpy as np
@@ -18,14 +23,50 @@ from numpy.typing import NDArray
 from geotypes import rules
 from geotypes._errors import SemanticError
 
-__all__ = ["ROTATION_TOLERANCE", "check_array", "check_names", "check_numbers", "check_real"]
+__all__ = [
+    "ROTATION_TOLERANCE",
+    "check_array",
+    "check_names",
+    "check_numbers",
+    "check_real",
+    "get_rotation_tolerance",
+    "rotation_tolerance",
+]
 
 #: How far a rotation matrix R may be from a proper rotation: every entry of
 #: RᵀR - I, and det R - 1, must be at most this in absolute value. The same bound
 #: holds for the bottom row of a homogeneous transform against [0, 0, 0, 1].
 #: It admits numbers printed with ~7 significant digits and the drift of long
 #: chains of products, and rejects anything that is visibly not a rotation.
+#: This is the default; ``rotation_tolerance(value)`` changes it within a block.
 ROTATION_TOLERANCE: Final = 1e-6
+
+_TOLERANCE: Final[ContextVar[float]] = ContextVar(
+    "geotypes_rotation_tolerance", default=ROTATION_TOLERANCE
+)
+
+
+def get_rotation_tolerance() -> float:
+    """The rotation tolerance in force: ``ROTATION_TOLERANCE`` unless changed in this context."""
+    return _TOLERANCE.get()
+
+
+@contextmanager
+def rotation_tolerance(value: float) -> Iterator[float]:
+    """Validate rotations with tolerance ``value`` inside a ``with`` block.
+
+    ``with geotypes.rotation_tolerance(1e-4): OrientationCoord(...)`` accepts
+    numbers printed with 4-5 digits. The setting is a context variable: it holds
+    for the current thread or asyncio task only and is restored on exit.
+    """
+    tolerance = check_real("rotation_tolerance", "the tolerance", value)
+    if not 0.0 < tolerance < 1.0:
+        raise ValueError(f"rotation_tolerance: the tolerance must be in (0, 1), given {tolerance}")
+    token = _TOLERANCE.set(tolerance)
+    try:
+        yield tolerance
+    finally:
+        _TOLERANCE.reset(token)
 
 _IDENTITY: Final = np.eye(3)
 
@@ -52,7 +93,7 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
     shape = relation.shape
     if shape is None:
         raise TypeError(f"{relation.name} is a semantic relation: it has no numbers")
-    array = check_array(relation.name, "the numbers", shape, value)
+    array = check_array(relation.name, "the numbers", shape, value, batch=True)
     if shape == (3, 3):
         _check_rotation(relation.name, "the numbers", array)
     elif shape == (4, 4):
@@ -62,9 +103,12 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
 
 
 def check_array(
-    label: str, what: str, shape: tuple[int, ...], value: object
+    label: str, what: str, shape: tuple[int, ...], value: object, *, batch: bool = False
 ) -> NDArray[np.float64]:
-    """A float64 copy of ``value``: real numbers (no bool), of ``shape``, finite."""
+    """A float64 copy of ``value``: real numbers (no bool), of ``shape``, finite.
+
+    With ``batch=True`` any leading axes are accepted too: shape (..., *shape).
+    """
     try:
         raw = np.asarray(value)
     except ValueError:  # ragged nested sequences
@@ -73,8 +117,11 @@ def check_array(
         ) from None
     if raw.dtype.kind not in _REAL_KINDS:
         raise TypeError(f"{label}: {what} must be real numbers, given dtype {raw.dtype}")
-    if raw.shape != shape:
-        raise ValueError(f"{label}: {what} must have shape {shape}, given shape {raw.shape}")
+    if raw.shape != shape and not (batch and raw.shape[raw.ndim - len(shape) :] == shape):
+        batched = f" or (..., {', '.join(map(str, shape))}) for a batch" if batch else ""
+        raise ValueError(
+            f"{label}: {what} must have shape {shape}{batched}, given shape {raw.shape}"
+        )
     array = np.array(raw, dtype=np.float64)  # always a private copy
     finite = np.isfinite(array)
     if not finite.all():  # find the first culprit only on the error path
@@ -84,31 +131,81 @@ def check_array(
 
 
 def _check_rotation(label: str, what: str, r: NDArray[np.float64]) -> None:
-    """Orthonormal (RᵀR = I) and proper (det R = +1), within ``ROTATION_TOLERANCE``."""
+    """Orthonormal (RᵀR = I) and proper (det R = +1), within the rotation tolerance."""
+    if r.ndim > 2:
+        _check_rotations(label, what, r)
+        return
+    tolerance = _TOLERANCE.get()
     deviation = float(np.abs(r.T.dot(r) - _IDENTITY).max())
-    if deviation > ROTATION_TOLERANCE:
+    if deviation > tolerance:
         raise ValueError(
             f"{label}: {what} must be a rotation matrix (orthonormal): max|R^T R - I| = "
-            f"{deviation:.3g} exceeds the tolerance {ROTATION_TOLERANCE:g}"
+            f"{deviation:.3g} exceeds the tolerance {tolerance:g}"
         )
     (a, b, c), (d, e, f), (g, h, i) = r.tolist()
     det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)  # faster than linalg
-    if abs(det - 1.0) > ROTATION_TOLERANCE:
+    if abs(det - 1.0) > tolerance:
         raise ValueError(
             f"{label}: {what} must be a proper rotation matrix (det +1), given det "
             f"{det:.6g} (a reflection)"
         )
 
 
+def _first(mask: NDArray[np.bool_]) -> tuple[int, ...]:
+    return tuple(int(i) for i in np.argwhere(mask)[0])
+
+
+def _check_rotations(label: str, what: str, r: NDArray[np.float64]) -> None:
+    """``_check_rotation`` of a batch at once; the message names the first bad element."""
+    if r.size == 0:
+        return
+    tolerance = _TOLERANCE.get()
+    deviation = np.abs(np.matmul(np.swapaxes(r, -1, -2), r) - _IDENTITY).max(axis=(-2, -1))
+    bad = deviation > tolerance
+    if bad.any():
+        index = _first(bad)
+        raise ValueError(
+            f"{label}: {what} must be a rotation matrix (orthonormal): max|R^T R - I| = "
+            f"{float(deviation[index]):.3g} at batch index {index} exceeds the tolerance "
+            f"{tolerance:g}"
+        )
+    c0, c1, c2 = r[..., :, 0], r[..., :, 1], r[..., :, 2]
+    det = np.sum(c0 * _cross(c1, c2), axis=-1)
+    bad = np.abs(det - 1.0) > tolerance
+    if bad.any():
+        index = _first(bad)
+        raise ValueError(
+            f"{label}: {what} must be a proper rotation matrix (det +1), given det "
+            f"{float(det[index]):.6g} at batch index {index} (a reflection)"
+        )
+
+
+def _cross(a: NDArray[np.float64], b: NDArray[np.float64]) -> NDArray[np.float64]:
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack((a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0), axis=-1)
+
+
 def _check_homogeneous(label: str, t: NDArray[np.float64]) -> None:
     """Bottom row [0, 0, 0, 1] and a proper rotation block, within the tolerance."""
-    bottom = t[3]
-    if float(np.max(np.abs(bottom - (0.0, 0.0, 0.0, 1.0)))) > ROTATION_TOLERANCE:
-        raise ValueError(
-            f"{label}: the bottom row of a homogeneous transform must be [0, 0, 0, 1], "
-            f"given {bottom.tolist()}"
-        )
-    _check_rotation(label, "the rotation block T[:3, :3]", t[:3, :3])
+    tolerance = _TOLERANCE.get()
+    bottom = t[..., 3, :]
+    off = np.abs(bottom - (0.0, 0.0, 0.0, 1.0))
+    if t.ndim == 2:
+        if float(np.max(off)) > tolerance:
+            raise ValueError(
+                f"{label}: the bottom row of a homogeneous transform must be [0, 0, 0, 1], "
+                f"given {bottom.tolist()}"
+            )
+    elif off.size:
+        bad = off.max(axis=-1) > tolerance
+        if bad.any():
+            index = _first(bad)
+            raise ValueError(
+                f"{label}: the bottom row of a homogeneous transform must be [0, 0, 0, 1], "
+                f"given {bottom[index].tolist()} at batch index {index}"
+            )
+    _check_rotation(label, "the rotation block T[:3, :3]", t[..., :3, :3])
 
 
 def check_real(operation: str, param: str, value: object) -> float:
