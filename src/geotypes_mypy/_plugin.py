@@ -21,7 +21,7 @@ from mypy.plugin import (
     Plugin,
     ReportConfigContext,
 )
-from mypy.types import CallableType, Instance, Type, get_proper_type
+from mypy.types import CallableType, FunctionLike, Instance, Type, TypeType, get_proper_type
 
 from geotypes.rules import OPERATIONS, RELATIONS, TABLE_HASH, Operation, Relation
 from geotypes_mypy import _config
@@ -78,10 +78,21 @@ def _default_attribute(ctx: AttributeContext) -> Type:
     return ctx.default_attr_type
 
 
-def _returns_ours(ctx: MethodContext) -> bool:
-    """The call returns a geotypes relation (guards the short ``name of Class`` form)."""
+def _returns_ours(ctx: MethodContext, relation: str) -> bool:
+    """The call returns a geotypes relation, or is made on a class deriving from
+    ``relation`` (guards the short ``name of Class`` form, which names the class
+    without its module; ``TwistCoord.power(t, w)`` returns a float)."""
     default = get_proper_type(ctx.default_return_type)
-    return isinstance(default, Instance) and default.type.module_name == PACKAGE
+    if isinstance(default, Instance) and default.type.module_name == PACKAGE:
+        return True
+    owner = get_proper_type(ctx.type)
+    info: TypeInfo | None = None
+    if isinstance(owner, FunctionLike) and owner.is_type_obj():
+        info = owner.type_object()
+    elif isinstance(owner, TypeType) and isinstance(owner.item, Instance):
+        info = owner.item.type
+    target = f"{PACKAGE}.{relation}"
+    return info is not None and any(base.fullname == target for base in info.mro)
 
 
 class GeotypesPlugin(Plugin):
@@ -166,7 +177,7 @@ class GeotypesPlugin(Plugin):
             return None
 
         def hook(ctx: MethodContext) -> Type:
-            return check(ctx) if _returns_ours(ctx) else ctx.default_return_type
+            return check(ctx) if _returns_ours(ctx, relation) else ctx.default_return_type
 
         return _guarded(hook, _default_return, f"{relation}.{method}")
 

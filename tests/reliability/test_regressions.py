@@ -70,3 +70,27 @@ p.compose("e")
         with pytest.raises(SemanticError) as caught:
             PositionCoord("e", "C", "f", "D", "r", [0.1, 0.2, 0.3]).compose(value)  # type: ignore[arg-type]
         assert str(caught.value).rsplit("given ", 1)[1] == type(value).__name__
+
+
+def test_unbound_call_of_an_operation_returning_a_float_is_checked(tmp_path: Path) -> None:
+    """``TwistCoord.power(twist, wrench)`` went unchecked: the guard of the short
+    ``power of TwistCoord`` hook asked for a geotypes result, and power is a float."""
+    source = """
+from geotypes import TwistCoord, WrenchCoord
+t = TwistCoord("f", "C", "E", "s", [0.0] * 6)
+w = WrenchCoord("g", "C", "E", "s", [0.0] * 6)
+TwistCoord.power(t, w)
+
+
+class Other:
+    def power(self, x: int) -> float:
+        return 0.0
+
+
+Other.power(Other(), 3)
+"""
+    message = (
+        "TwistCoord.power: the point of the argument must equal the point of the subject "
+        '(expected "f", given "g")'
+    )
+    assert _diagnostics(tmp_path, source) == [(5, message, "geo-point")]
