@@ -311,8 +311,10 @@ def profile(scratch: Scratch, module: Path, top: int) -> None:
         if "geotypes_mypy" in key[0] or "/geotypes/" in key[0]
     }
     own = sum(value[2] for value in ours.values())
-    print(f"profiled mypy run: {total:.3f} s; time inside geotypes code: {own:.3f} s "
-          f"({100 * own / total:.1f}%)")
+    print(
+        f"profiled mypy run: {total:.3f} s; time inside geotypes code: {own:.3f} s "
+        f"({100 * own / total:.1f}%)"
+    )
     print(f"{'tottime':>8} {'share':>6} {'cumtime':>8} {'calls':>7}  function")
     for key, (_, calls, tottime, cumtime, _) in sorted(
         ours.items(), key=lambda item: item[1][2], reverse=True
@@ -329,9 +331,13 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--operations", type=int, default=2000)
     parser.add_argument("--repeat", type=int, default=5, help="runs per variant (median)")
-    parser.add_argument("--profile", type=int, metavar="N", default=0,
-                        help="instead of timing, profile one run and list the N hottest "
-                        "geotypes functions")
+    parser.add_argument(
+        "--profile",
+        type=int,
+        metavar="N",
+        default=0,
+        help="instead of timing, profile one run and list the N hottest geotypes functions",
+    )
     parser.add_argument("--keep", type=Path, help="also write the generated module here")
     args = parser.parse_args(argv)
 
@@ -355,8 +361,10 @@ def main(argv: list[str] | None = None) -> None:
         ]
     import mypy.version
 
-    print(f"mypy {mypy.version.__version__}, Python {sys.version.split()[0]}, "
-          f"median of {args.repeat} fresh-cache runs each")
+    print(
+        f"mypy {mypy.version.__version__}, Python {sys.version.split()[0]}, "
+        f"median of {args.repeat} fresh-cache runs each"
+    )
     for line in table(rows):
         print(line)
 

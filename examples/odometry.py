@@ -41,5 +41,7 @@ np.set_printoptions(precision=4, suppress=True)
 print(f"after {duration:.3f} s in {steps} steps of {dt * 1000:.2f} ms:")
 print("pose of (c,[r])|Robot w.r.t. (o,[w])|World, in [w]:\n", np.asarray(pose))
 print(f"position {position[:2]} m, heading {heading:.2f} deg")
-print(f"exact arc: ({radius:.4f}, {radius:.4f}) m, 90 deg; "
-      f"error {np.linalg.norm(position[:2] - radius):.4f} m")
+print(
+    f"exact arc: ({radius:.4f}, {radius:.4f}) m, 90 deg; "
+    f"error {np.linalg.norm(position[:2] - radius):.4f} m"
+)

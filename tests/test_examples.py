@@ -128,9 +128,7 @@ def test_there_are_examples() -> None:
 
 
 @pytest.mark.parametrize("path", CORRECT, ids=_ids)
-def test_mypy_accepts_correct_example(
-    path: Path, mypy_output: dict[str, list[Diagnostic]]
-) -> None:
+def test_mypy_accepts_correct_example(path: Path, mypy_output: dict[str, list[Diagnostic]]) -> None:
     assert not expected(path), f"{path.name} is not a mistake but marks an expected error"
     assert mypy_output[path.name] == []
 
