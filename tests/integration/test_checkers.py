@@ -89,11 +89,10 @@ def mypy_errors(directory: Path, files: set[str], plugin: bool) -> dict[Where, l
         + ("plugins = geotypes_mypy\n" if plugin else ""),
         encoding="utf-8",
     )
+    command: list[str | Path] = [sys.executable, "-m", "mypy", "--config-file", config]
+    command += ["--output", "json", "--cache-dir", directory / f".cache-{plugin}", *sorted(files)]
     done = run(
-        [
-            *[sys.executable, "-m", "mypy", "--config-file", config, "--output", "json"],
-            *["--cache-dir", directory / f".cache-{plugin}", *sorted(files)],
-        ],
+        command,
         cwd=directory,
         timeout=600,
         env=clean_env(),
