@@ -11,7 +11,8 @@ the alternative is known to hold. Alternatives, all derived from the table:
 - the same operation with the subject and the argument swapped, when both are
   of the same kind (``b.compose(a)`` for ``a.compose(b)``);
 - the same operation with the inverse of one argument (the argument of a change
-  is *new w.r.t. old* for a point, *old w.r.t. new* for a reference point).
+  is *new w.r.t. old* for a point, *old w.r.t. new* for a reference point), or
+  of the subject (a calibration read the other way round).
 """
 
 from __future__ import annotations
@@ -95,5 +96,11 @@ def hints(operation: rules.Operation, slot_of: SlotOf) -> list[str]:
             found.append(
                 f"hint: these operands fit {operation.label} with the inverse of "
                 f"{_role(operation, param.name)}"
+            )
+    if not operation.classmethod:
+        inverted = _inverted(slot_of, "self", operation.owner)
+        if inverted is not None and fits(operation, inverted):
+            found.append(
+                f"hint: these operands fit {operation.label} with the inverse of the subject"
             )
     return found

@@ -148,6 +148,10 @@ def _suggestions(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[str
         if inverse is not None and _fits(row, {**names, name: inverse}):
             role = "the argument" if roles[name] == "argument" else f"the {roles[name]}"
             notes.append(f"hint: these operands fit {label} with the inverse of {role}")
+    if row.subject is not None:
+        inverse = _inverse_names(row.subject.kind, names["self"])
+        if inverse is not None and _fits(row, {**names, "self": inverse}):
+            notes.append(f"hint: these operands fit {label} with the inverse of the subject")
     return notes
 
 
