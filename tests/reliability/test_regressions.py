@@ -16,13 +16,13 @@ def test_unbound_call_checks_the_subject_kind() -> None:
     """``PositionCoord.inverse(force)`` raised IndexError or returned a wrong relation."""
     force = ForceCoord("C", "D", "r", [1.0, 2.0, 3.0])
     with pytest.raises(SemanticError) as caught:
-        PositionCoord.inverse(force)  # type: ignore[arg-type]
+        PositionCoord.inverse(force)  # type: ignore[geo-kind]
     assert caught.value.code == "geo-kind"
     assert str(caught.value) == (
         "PositionCoord.inverse: the subject must be a PositionCoord, given ForceCoord"
     )
     with pytest.raises(SemanticError, match="the subject must be a PositionCoord, given int"):
-        PositionCoord.compose(3, force)  # type: ignore[arg-type]
+        PositionCoord.compose(3, force)  # type: ignore[geo-kind]
 
 
 def _diagnostics(tmp_path: Path, source: str) -> list[tuple[int, str, str | None]]:
@@ -68,7 +68,7 @@ p.compose("e")
     assert shown == ["tuple", "type", "str"], got
     for value in ((0.0, 1.0), PositionCoord, "e"):
         with pytest.raises(SemanticError) as caught:
-            PositionCoord("e", "C", "f", "D", "r", [0.1, 0.2, 0.3]).compose(value)  # type: ignore[arg-type]
+            PositionCoord("e", "C", "f", "D", "r", [0.1, 0.2, 0.3]).compose(value)  # type: ignore[geo-kind]
         assert str(caught.value).rsplit("given ", 1)[1] == type(value).__name__
 
 

@@ -1,0 +1,113 @@
+"""What the contract says about one generated call: an oracle straight from semantics.md.
+
+Everything here derives from ``tests/oracle.py`` (the contract in the paper's
+notation: the same letter is the same name) and the message wording of
+semantics.md; nothing reads ``geotypes.rules``. The generator asks it, for
+concrete operand names, which constraints are broken (with their messages and
+error codes), which hints accompany them, and the names of the result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tests import oracle
+from tests.typecheck import make_cases
+
+Names = tuple[str, ...]
+
+#: Slot -> the category of name it holds (the pools the generator draws from).
+CATEGORY = {
+    "point": "point",
+    "ref_point": "point",
+    "orientation_frame": "frame",
+    "ref_orientation_frame": "frame",
+    "coord_frame": "frame",
+    "body": "body",
+    "ref_body": "body",
+}
+
+
+@dataclass(frozen=True)
+class Message:
+    """A diagnostic the contract requires: its code and text."""
+
+    code: str
+    text: str
+
+
+def label(row: oracle.Row) -> str:
+    return f"{row.owner}.{row.name}"
+
+
+def kinds(row: oracle.Row) -> dict[str, str]:
+    """The kind of every operand of the row (``self`` for the subject)."""
+    found = {name: pattern.kind for name, pattern in row.args}
+    if row.subject is not None:
+        found["self"] = row.subject.kind
+    return found
+
+
+def violations(row: oracle.Row, names: dict[str, Names]) -> list[Message]:
+    """Every broken constraint of the call, worded as semantics.md words it."""
+    return [
+        Message(expected.code, expected.message(label(row)))
+        for expected in make_cases._violations(row, names)
+    ]
+
+
+def hints(row: oracle.Row, names: dict[str, Names]) -> list[str]:
+    """The notes that accompany a broken call (other operation, swapped, inverse)."""
+    if not make_cases._violations(row, names):
+        return []
+    return make_cases._suggestions(row, names)
+
+
+def kind_error(row: oracle.Row, operand: str, given: str) -> Message:
+    """An argument that is not a relation of the kind the operation needs."""
+    role = oracle._roles(row)[operand]
+    want = kinds(row)[operand]
+    return Message("geo-kind", f"{label(row)}: the {role} must be a {want}, given {given}")
+
+
+def pinned_error(kind: str, ref_frame: str, coord_frame: str) -> Message:
+    """An orientation or pose not expressed in its reference orientation frame."""
+    return Message(
+        "geo-coord-frame",
+        f"{kind}: the coordinate frame must equal the reference orientation frame "
+        f'(expected "{ref_frame}", given "{coord_frame}")',
+    )
+
+
+def empty_name_error(kind: str, slot: str) -> Message:
+    return Message(
+        "geo-name", f'{kind}: the {oracle.WORDS[slot]} must be a non-empty name, given ""'
+    )
+
+
+def binding(row: oracle.Row, names: dict[str, Names]) -> dict[str, str]:
+    """Letter -> name, from every operand (for a correct call the letters agree)."""
+    bound: dict[str, str] = {}
+    patterns = dict(row.args)
+    if row.subject is not None:
+        patterns["self"] = row.subject
+    for operand, pattern in patterns.items():
+        for letter, name in zip(pattern.letters, names[operand], strict=True):
+            bound.setdefault(letter, name)
+    return bound
+
+
+def result_names(row: oracle.Row, names: dict[str, Names]) -> Names | None:
+    """The names of the result of a correct call (None for a float)."""
+    if row.result is None:
+        return None
+    bound = binding(row, names)
+    return tuple(bound[letter] for letter in row.result.letters)
+
+
+def revealed(kind: str, names: Names) -> str:
+    return make_cases.literal_type(kind, names)
+
+
+def slot_category(kind: str, slot_index: int) -> str:
+    return CATEGORY[oracle.SLOTS[kind][slot_index]]

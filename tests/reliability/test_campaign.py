@@ -1,0 +1,70 @@
+"""The bounded generated campaign, run by every ``pytest`` (a fixed seed).
+
+``GEOTYPES_CAMPAIGN=<n>`` runs ``n`` programs instead (``GEOTYPES_CAMPAIGN_SEED``
+picks the seed); see docs/reliability.md.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TypeVar
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from tests.reliability import campaign
+from tests.reliability.programs import literal_program
+from tests.reliability.runner import Outcome, check_batch
+
+PROGRAMS = int(os.environ.get("GEOTYPES_CAMPAIGN", "400"))
+SEED = int(os.environ.get("GEOTYPES_CAMPAIGN_SEED", "0"))
+T = TypeVar("T")
+
+
+def _report(outcome: Outcome) -> str:
+    findings = "\n\n".join((outcome.crashes + outcome.disagreements)[:10])
+    return f"{outcome.summary()}\n{findings}"
+
+
+def test_campaign(tmp_path: Path) -> None:
+    """No crash, no geo-plugin report; static, runtime and oracle verdicts agree."""
+    outcome = campaign.run(PROGRAMS, SEED, tmp_path, jobs=2, batch=max(50, PROGRAMS // 2))
+    print(outcome.summary())
+    assert outcome.programs == PROGRAMS
+    assert not outcome.crashes, _report(outcome)
+    assert not outcome.disagreements, _report(outcome)
+
+
+class DataChooser:
+    """The generator's choices drawn by hypothesis, so a failing batch shrinks."""
+
+    def __init__(self, data: st.DataObject) -> None:
+        self.data = data
+
+    def choice(self, options: Sequence[T]) -> T:
+        return self.data.draw(st.sampled_from(list(options)))
+
+    def chance(self, percent: int) -> bool:
+        return self.data.draw(st.integers(0, 99)) < percent
+
+
+@settings(
+    max_examples=3,
+    deadline=None,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+@given(st.data())
+def test_campaign_hypothesis(tmp_path_factory: pytest.TempPathFactory, data: st.DataObject) -> None:
+    """The same checks on programs drawn by hypothesis (shrinks a failure to a small one)."""
+    chooser = DataChooser(data)
+    programs = [literal_program(f"h{i}", chooser, steps=8) for i in range(8)]
+    base = tmp_path_factory.getbasetemp()
+    with tempfile.TemporaryDirectory(dir=base) as scratch:
+        outcome = check_batch(programs, Path(scratch) / "programs", base / "hypothesis-cache")
+    assert not outcome.crashes, _report(outcome)
+    assert not outcome.disagreements, _report(outcome)
