@@ -21,6 +21,8 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 from geotypes import _errors, rules  # noqa: E402  (needs the sys.path line above)
+from geotypes._conventions import EULER_AXES, EULER_KINDS  # noqa: E402
+from geotypes._relations import REPRESENTATIONS, Representation  # noqa: E402
 
 STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
@@ -31,6 +33,12 @@ README = ROOT / "README.md"
 ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
     "PoseCoord": ("from_rotation_translation", ("rotation", "translation")),
 }
+
+#: The stub types of the keyword-only convention arguments of representations.
+CONVENTION_TYPES = {"axes": "_EulerAxes", "kind": "_EulerKind"}
+#: Classes with rotation representations, and the suffix of their method names.
+REPRESENTED = {"OrientationCoord": "", "PoseCoord": "_translation"}
+ARRAY = "NDArray[np.float64]"
 
 Ref = tuple[str, str]
 
@@ -246,6 +254,8 @@ def stub_relation(relation: rules.Relation) -> list[str]:
         lines += constructor_overloads(
             relation, name, [f"{a}: ArrayLike" for a in arrays], classmethod=True
         )
+    if relation.name in REPRESENTED:
+        lines += stub_representations(relation, REPRESENTED[relation.name])
     for slot in relation.slots:
         lines += ["    @property", f"    def {slot}(self) -> {class_var(slot)}: ..."]
     names = ", ".join(class_var(s) for s in relation.slots)
@@ -255,9 +265,83 @@ def stub_relation(relation: rules.Relation) -> list[str]:
             "    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None)"
             " -> NDArray[np.float64]: ..."
         )
+        lines += stub_batch(relation)
     for op in rules.operations_of(relation.name):
         lines += stub_operation(op)
     return lines
+
+
+def stub_batch(relation: rules.Relation) -> list[str]:
+    """Batches: the same class (same type parameters) whatever the leading axes."""
+    own = generic(relation.name, [class_var(s) for s in relation.slots])
+    return [
+        "    @property",
+        "    def batch_shape(self) -> tuple[int, ...]:",
+        '        """The leading axes of the numbers: () for a single relation, (N,) for N."""',
+        "    def __len__(self) -> int:",
+        '        """The length of the first batch axis; TypeError for a single relation."""',
+        "    def __bool__(self) -> bool: ...",
+        "    def __getitem__(self, index: Any) -> " + own + ":",
+        '        """An element or a sub-batch, with the same names."""',
+        "    def __iter__(self) -> Iterator[" + own + "]:",
+        '        """The elements along the first batch axis, with the same names."""',
+    ]
+
+
+def _reader_type(rep: Representation, suffix: str) -> str:
+    count = len(rep.params) + (1 if suffix else 0)
+    return ARRAY if count == 1 else f"tuple[{', '.join([ARRAY] * count)}]"
+
+
+def stub_representations(relation: rules.Relation, suffix: str) -> list[str]:
+    """``from_<name>`` constructors and ``as_<name>`` readers of every representation."""
+    own = generic(relation.name, [class_var(s) for s in relation.slots])
+    lines: list[str] = []
+    for rep in REPRESENTATIONS:
+        arrays = [f"{param}: ArrayLike" for param, _ in rep.params]
+        if suffix:
+            arrays.append("translation: ArrayLike")
+        conventions = [f"{c}: {CONVENTION_TYPES[c]}" for c in rep.conventions]
+        if conventions:
+            arrays += ["*", *conventions]
+        lines += constructor_overloads(
+            relation, f"from_{rep.name}{suffix}", arrays, classmethod=True
+        )
+    if suffix:
+        lines += [
+            f"    def as_matrix(self) -> {ARRAY}:",
+            '        """The homogeneous transform [R p; 0 1], (..., 4, 4), a new array."""',
+            f"    def as_rotation_translation(self) -> tuple[{ARRAY}, {ARRAY}]:",
+            '        """(R, p): the rotation matrix and the translation, new arrays."""',
+        ]
+    else:
+        lines += [
+            f"    def as_matrix(self) -> {ARRAY}:",
+            '        """The rotation matrix R, (..., 3, 3), a new array."""',
+        ]
+    for rep in REPRESENTATIONS:
+        params = ["self"]
+        if rep.conventions:
+            params += ["*", *(f"{c}: {CONVENTION_TYPES[c]}" for c in rep.conventions)]
+        lines.append(
+            f"    def as_{rep.name}{suffix}({', '.join(params)}) -> {_reader_type(rep, suffix)}:"
+        )
+        tail = ", and the translation p" if suffix else ""
+        lines += docstring(f"The rotation as {rep.doc}{tail}.", "        ")
+    del own
+    return lines
+
+
+def stub_functions() -> list[str]:
+    """The module-level functions: rotation tolerance and projection."""
+    return [
+        "def get_rotation_tolerance() -> float:",
+        '    """The rotation tolerance in force (ROTATION_TOLERANCE unless changed)."""',
+        "def rotation_tolerance(value: float) -> AbstractContextManager[float]:",
+        '    """Validate rotations with tolerance ``value`` inside a ``with`` block."""',
+        f"def nearest_rotation_matrix(matrix: ArrayLike) -> {ARRAY}:",
+        '    """The proper rotation nearest to ``matrix`` (..., 3, 3); det <= 0 is an error."""',
+    ]
 
 
 def stub_semantic_error() -> list[str]:
@@ -292,8 +376,12 @@ def render_stub() -> str:
     used_fresh = sorted(
         set(re.findall(r"\b_[A-Z][A-Za-z]*\b", text))
         - {*(class_var(s) for s in slots), *(literal_var(s) for s in slots)}
+        - set(CONVENTION_TYPES.values())
     )
-    exports = sorted(["Lit", "ROTATION_TOLERANCE", "SemanticError", *(r.name for r in classes)])
+    functions = ["get_rotation_tolerance", "nearest_rotation_matrix", "rotation_tolerance"]
+    exports = sorted(
+        ["Lit", "ROTATION_TOLERANCE", "SemanticError", *(r.name for r in classes), *functions]
+    )
     head = [
         '"""The typed interface of geotypes.',
         "",
@@ -301,6 +389,8 @@ def render_stub() -> str:
         "``python tools/generate.py`` after changing the rules table.",
         '"""',
         "",
+        "from collections.abc import Iterator",
+        "from contextlib import AbstractContextManager",
         "from typing import Any, Final, Generic, TypeVar, overload",
         "from typing import Literal as Lit",
         "",
@@ -312,8 +402,12 @@ def render_stub() -> str:
         *(f'    "{name}",' for name in exports),
         "]",
         "",
-        "#: How far from orthonormal (with det +1) a rotation matrix may be.",
+        "#: How far from orthonormal (with det +1) a rotation matrix may be, by default.",
         "ROTATION_TOLERANCE: Final[float]",
+        "",
+        "# The conventions of Euler angles: an axis sequence and intrinsic or extrinsic.",
+        f"_EulerAxes = Lit[{', '.join(repr(a) for a in EULER_AXES)}]",
+        f"_EulerKind = Lit[{', '.join(repr(k) for k in EULER_KINDS)}]",
         "",
         "# One invariant TypeVar per slot: the class type parameters.",
         *(f'{class_var(s)} = TypeVar("{class_var(s)}", bound=str)' for s in slots),
@@ -323,6 +417,9 @@ def render_stub() -> str:
         "",
         "# Method-level TypeVars: names an operation relates that the subject does not hold.",
         *(f'{name} = TypeVar("{name}", bound=str)' for name in used_fresh),
+        "",
+        "",
+        *stub_functions(),
         "",
         "",
         *stub_semantic_error(),

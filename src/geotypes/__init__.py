@@ -6,9 +6,15 @@ its points, orientation frames and bodies; every operation checks the same
 semantic constraints statically (the mypy plugin ``geotypes_mypy``) and at run
 time, with the same message (De Laet et al., IEEE RAM 2013).
 
+Orientations and poses are built from, and read back as, rotation matrices,
+quaternions (``from_quaternion_wxyz``, ``as_quaternion_xyzw``, ...), Euler
+angles (``axes=`` and ``kind=`` required), roll-pitch-yaw, axis-angle and
+rotation vectors; every coordinate relation can hold a batch (numbers with
+leading axes). See ``docs/conventions.md``.
+
 This module is lazy: importing ``geotypes`` or ``geotypes.rules`` loads no numpy
-(the mypy plugin imports the rules on every run). The relation classes and
-``ROTATION_TOLERANCE`` are loaded on first access.
+(the mypy plugin imports the rules on every run). The relation classes, the
+functions and ``ROTATION_TOLERANCE`` are loaded on first access.
 """
 
 from __future__ import annotations
@@ -37,7 +43,10 @@ if TYPE_CHECKING:
     from geotypes._relations import TwistCoord as TwistCoord
     from geotypes._relations import Wrench as Wrench
     from geotypes._relations import WrenchCoord as WrenchCoord
+    from geotypes._relations import nearest_rotation_matrix as nearest_rotation_matrix
     from geotypes._validate import ROTATION_TOLERANCE as ROTATION_TOLERANCE
+    from geotypes._validate import get_rotation_tolerance as get_rotation_tolerance
+    from geotypes._validate import rotation_tolerance as rotation_tolerance
 
 __all__ = [
     "ROTATION_TOLERANCE",
@@ -61,15 +70,19 @@ __all__ = [
     "TwistCoord",
     "Wrench",
     "WrenchCoord",
+    "get_rotation_tolerance",
+    "nearest_rotation_matrix",
+    "rotation_tolerance",
 ]
 
 #: Where each lazily loaded name lives.
+_VALIDATE = ("ROTATION_TOLERANCE", "get_rotation_tolerance", "rotation_tolerance")
 _LAZY = {
-    "ROTATION_TOLERANCE": "geotypes._validate",
+    **dict.fromkeys(_VALIDATE, "geotypes._validate"),
     **{
         name: "geotypes._relations"
         for name in __all__
-        if name not in ("ROTATION_TOLERANCE", "Lit", "SemanticError")
+        if name not in (*_VALIDATE, "Lit", "SemanticError")
     },
 }
 

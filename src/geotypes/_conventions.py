@@ -256,6 +256,7 @@ def axis_angle_from_matrix(r: Array) -> tuple[Array, Array]:
 # Euler angles and roll-pitch-yaw.
 # --------------------------------------------------------------------------
 
+
 def check_euler_convention(label: str, axes: object, kind: object) -> tuple[str, str]:
     """The validated (axes, kind); lower-case axes only, the kind said in words."""
     if not isinstance(axes, str) or axes not in EULER_AXES:

@@ -4,16 +4,31 @@ Each semantic relation (coordinate-free, names only) has a coordinate twin
 ``...Coord`` that adds the coordinate frame [coord_frame] and numbers. The
 methods of every class are the rows of ``rules.operations_of(<class name>)``,
 installed at the bottom of this module.
+
+Orientations and poses can also be built from, and read back as, the rotation
+representations of ``REPRESENTATIONS`` (quaternions in either component order,
+Euler angles, roll-pitch-yaw, axis-angle, rotation vectors): each row gives
+``OrientationCoord.from_<name>`` / ``as_<name>`` and
+``PoseCoord.from_<name>_translation`` / ``as_<name>_translation``, whose names
+(or required ``axes=`` and ``kind=`` keywords) state the convention. The maths
+is in ``_conventions``; ``tools/generate.py`` writes their typed signatures
+from the same rows.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Any
 
-from geotypes import _kernels, _validate
-from geotypes._relation import CoordRelation, Relation, install_operations
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from geotypes import _conventions, _kernels, _validate
+from geotypes._relation import CoordRelation, Relation, _init, install_operations
 
 __all__ = [
+    "REPRESENTATIONS",
     "AngularVelocity",
     "AngularVelocityCoord",
     "Force",
@@ -32,7 +47,10 @@ __all__ = [
     "TwistCoord",
     "Wrench",
     "WrenchCoord",
+    "nearest_rotation_matrix",
 ]
+
+Array = NDArray[np.float64]
 
 
 class Position(Relation):
@@ -108,10 +126,13 @@ class PoseCoord(CoordRelation):
         rotation: object,
         translation: object,
     ) -> PoseCoord:
-        """The pose with numbers [rotation translation; 0 0 0 1] (3x3 R and 3-vector p)."""
+        """The pose with numbers [rotation translation; 0 0 0 1] (3x3 R and 3-vector p).
+
+        Batches of either or both broadcast: (N, 3, 3) and (3,) give N poses.
+        """
         label = f"{cls.__name__}.from_rotation_translation"
-        r = _validate.check_array(label, "rotation", (3, 3), rotation)
-        p = _validate.check_array(label, "translation", (3,), translation)
+        r = _validate.check_array(label, "rotation", (3, 3), rotation, batch=True)
+        p = _validate.check_array(label, "translation", (3,), translation, batch=True)
         build: Callable[..., PoseCoord] = cls  # the constructor is generated from the table
         return build(
             point,
@@ -123,6 +144,14 @@ class PoseCoord(CoordRelation):
             coord_frame,
             _kernels.pose_from_parts(p, r),
         )
+
+    def as_matrix(self) -> Array:
+        """The homogeneous transform [R p; 0 1], (..., 4, 4): a new, writable array."""
+        return np.array(self._numbers)
+
+    def as_rotation_translation(self) -> tuple[Array, Array]:
+        """(R, p): the rotation matrix (..., 3, 3) and translation (..., 3), new arrays."""
+        return np.array(self._numbers[..., :3, :3]), np.array(self._numbers[..., :3, 3])
 
 
 class LinearVelocity(Relation):
@@ -232,4 +261,198 @@ class WrenchCoord(CoordRelation):
     __slots__ = ()
 
 
-install_operations({cls.__name__: cls for cls in (globals()[name] for name in __all__)})
+def _orientation_as_matrix(self: CoordRelation) -> Array:
+    """The rotation matrix R, (..., 3, 3): a new, writable array."""
+    return np.array(self._numbers)
+
+
+# --------------------------------------------------------------------------
+# Rotation representations.
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Representation:
+    """A representation of rotations: its parameters, conventions and conversions.
+
+    ``params`` are the numbers it is made of, each ``(name, shape of one)``;
+    ``conventions`` the required keyword-only arguments that state the rest of
+    the convention (Euler angles: ``axes`` and ``kind``).
+    """
+
+    name: str
+    params: tuple[tuple[str, tuple[int, ...]], ...]
+    conventions: tuple[str, ...]
+    to_matrix: Callable[..., Array]
+    from_matrix: Callable[..., Any]
+    doc: str
+
+
+#: Every representation other than the matrix, in the order of the docs.
+REPRESENTATIONS: tuple[Representation, ...] = (
+    Representation(
+        "quaternion_wxyz",
+        (("quaternion", (4,)),),
+        (),
+        _conventions.matrix_from_quaternion_wxyz,
+        _conventions.quaternion_wxyz_from_matrix,
+        "a unit quaternion [w, x, y, z] (scalar first; Hamilton product, active rotation; "
+        "normalised on the way in, w >= 0 on the way out)",
+    ),
+    Representation(
+        "quaternion_xyzw",
+        (("quaternion", (4,)),),
+        (),
+        _conventions.matrix_from_quaternion_xyzw,
+        _conventions.quaternion_xyzw_from_matrix,
+        "a unit quaternion [x, y, z, w] (scalar last, as scipy and ROS; Hamilton product, "
+        "active rotation; normalised on the way in, w >= 0 on the way out)",
+    ),
+    Representation(
+        "euler",
+        (("angles", (3,)),),
+        ("axes", "kind"),
+        _conventions.matrix_from_euler,
+        _conventions.euler_from_matrix,
+        "Euler angles in radians, in the order of axes= (e.g. 'zyx'), kind='intrinsic' "
+        "(about the moving axes) or 'extrinsic' (about the fixed axes)",
+    ),
+    Representation(
+        "rpy",
+        (("rpy", (3,)),),
+        (),
+        _conventions.matrix_from_rpy,
+        _conventions.rpy_from_matrix,
+        "roll-pitch-yaw [roll, pitch, yaw] in radians: R = Rz(yaw) Ry(pitch) Rx(roll) "
+        "(extrinsic 'xyz', REP 103)",
+    ),
+    Representation(
+        "axis_angle",
+        (("axis", (3,)), ("angle", ())),
+        (),
+        _conventions.matrix_from_axis_angle,
+        _conventions.axis_angle_from_matrix,
+        "an axis (normalised on the way in) and an angle in radians, right-hand rule "
+        "(angle in [0, pi] on the way out)",
+    ),
+    Representation(
+        "rotation_vector",
+        (("rotation_vector", (3,)),),
+        (),
+        _conventions.matrix_from_rotation_vector,
+        _conventions.rotation_vector_from_matrix,
+        "a rotation vector axis * angle, angle in radians (in [0, pi] on the way out)",
+    ),
+)
+
+
+def _from_representation(
+    cls: type[CoordRelation],
+    rep: Representation,
+    label: str,
+    names: tuple[object, ...],
+    values: tuple[object, ...],
+    conventions: Mapping[str, object],
+    translation: object = None,
+) -> CoordRelation:
+    """An orientation or pose from the numbers of a representation (and a translation)."""
+    result: CoordRelation = object.__new__(cls)
+    _init(result, names)  # names and the pinned coordinate frame first
+    arrays = [
+        _validate.check_array(label, param, shape, value, batch=True)
+        for (param, shape), value in zip(rep.params, values, strict=True)
+    ]
+    extra: tuple[str, ...] = ()
+    if conventions:
+        extra = _conventions.check_euler_convention(label, conventions["axes"], conventions["kind"])
+    try:
+        matrix = rep.to_matrix(*arrays, *extra)
+    except ValueError as error:  # a zero quaternion or axis
+        raise ValueError(f"{label}: {error}") from None
+    if translation is not None:
+        p = _validate.check_array(label, "translation", (3,), translation, batch=True)
+        matrix = _kernels.pose_from_parts(p, matrix)
+    matrix.flags.writeable = False
+    # a proper rotation by construction: no second validation
+    CoordRelation.__dict__["_numbers"].__set__(result, matrix)
+    return result
+
+
+def _as_representation(
+    self: CoordRelation, rep: Representation, label: str, conventions: Mapping[str, object]
+) -> Any:
+    """The representation of an orientation's (or a pose's) rotation."""
+    numbers = self._numbers
+    pose = numbers.shape[-1] == 4
+    rotation = numbers[..., :3, :3] if pose else numbers
+    extra: tuple[str, ...] = ()
+    if conventions:
+        extra = _conventions.check_euler_convention(label, conventions["axes"], conventions["kind"])
+    value = rep.from_matrix(rotation, *extra)
+    if not pose:
+        return value
+    parts = value if isinstance(value, tuple) else (value,)
+    return (*parts, np.array(numbers[..., :3, 3]))
+
+
+def _install_representations(orientation: type[CoordRelation], pose: type[CoordRelation]) -> None:
+    """``from_<name>`` / ``as_<name>`` and their ``..._translation`` twins, per representation."""
+    orientation.as_matrix = _orientation_as_matrix  # type: ignore[attr-defined]
+    for rep in REPRESENTATIONS:
+        params = [param for param, _ in rep.params]
+        keywords = ", *, " + ", ".join(rep.conventions) if rep.conventions else ""
+        given = "{" + ", ".join(f"{k!r}: {k}" for k in rep.conventions) + "}"
+        for cls, suffix in ((orientation, ""), (pose, "_translation")):
+            slots = ", ".join(cls._row.slots)
+            values = ", ".join(params)
+            numbers = [*params, "translation"] if suffix else params
+            translation = ", translation" if suffix else ""
+            namespace: dict[str, object] = {
+                "_from": _from_representation,
+                "_as": _as_representation,
+                "_rep": rep,
+            }
+            make = f"from_{rep.name}{suffix}"
+            read = f"as_{rep.name}{suffix}"
+            source = (
+                f"def {make}(cls, {slots}, {', '.join(numbers)}{keywords}):\n"
+                f"    return _from(cls, _rep, cls.__name__ + '.{make}', ({slots},), "
+                f"({values},), {given}{translation})\n"
+                f"def {read}(self{keywords}):\n"
+                f"    return _as(self, _rep, type(self).__name__ + '.{read}', {given})\n"
+            )
+            exec(compile(source, f"<geotypes generated {make}>", "exec"), namespace)
+            builder: Callable[..., Any] = namespace[make]  # type: ignore[assignment]
+            reader: Callable[..., Any] = namespace[read]  # type: ignore[assignment]
+            where = " and a translation p (3,): numbers [R p; 0 1]" if suffix else ""
+            builder.__doc__ = f"The {cls._row.summary}, from {rep.doc}{where}. Batches broadcast."
+            reader.__doc__ = f"The rotation as {rep.doc}" + (
+                ", and the translation p." if suffix else "."
+            )
+            for function, name in ((builder, make), (reader, read)):
+                function.__module__ = __name__
+                function.__qualname__ = f"{cls.__name__}.{name}"
+            setattr(cls, make, classmethod(builder))
+            setattr(cls, read, reader)
+
+
+def nearest_rotation_matrix(matrix: ArrayLike) -> Array:
+    """The proper rotation nearest to ``matrix`` (..., 3, 3), e.g. one that drifted.
+
+    An explicit projection (SVD polar decomposition) for numbers slightly off
+    orthonormal, such as rotations printed with few digits or accumulated over
+    millions of products. A reflection or singular matrix (det <= 0) is an
+    error, not something to project.
+    """
+    m = _validate.check_array("nearest_rotation_matrix", "the matrix", (3, 3), matrix, batch=True)
+    return _conventions.nearest_rotation_matrix(m)
+
+
+install_operations(
+    {
+        cls.__name__: cls
+        for cls in (globals()[name] for name in __all__)
+        if isinstance(cls, type) and issubclass(cls, Relation)
+    }
+)
+_install_representations(OrientationCoord, PoseCoord)

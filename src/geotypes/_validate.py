@@ -68,6 +68,7 @@ def rotation_tolerance(value: float) -> Iterator[float]:
     finally:
         _TOLERANCE.reset(token)
 
+
 _IDENTITY: Final = np.eye(3)
 
 #: Accepted dtype kinds: signed and unsigned integers, floats.

@@ -40,7 +40,21 @@ _Ctx = TypeVar("_Ctx", FunctionContext, MethodContext, MethodSigContext, Attribu
 _R = TypeVar("_R")
 
 #: Class methods that construct a relation from names (not operations of the table).
-CONSTRUCTOR_METHODS = frozenset({"from_rotation_translation"})
+CONSTRUCTOR_METHODS = frozenset(
+    {"from_rotation_translation"}
+    | {
+        f"from_{rep}{suffix}"
+        for rep in (
+            "quaternion_wxyz",
+            "quaternion_xyzw",
+            "euler",
+            "rpy",
+            "axis_angle",
+            "rotation_vector",
+        )
+        for suffix in ("", "_translation")
+    }
+)
 
 
 def _guarded(

@@ -23,6 +23,7 @@ from geotypes import (
     TwistCoord,
     rules,
 )
+from geotypes._relations import REPRESENTATIONS
 
 
 def test_import_geotypes_and_rules_load_no_numpy() -> None:
@@ -42,7 +43,14 @@ def test_public_surface() -> None:
     assert geotypes.__all__ == sorted(geotypes.__all__, key=lambda n: (not n.isupper(), n))
     relations = set(rules.RELATIONS)
     assert relations <= set(geotypes.__all__)
-    assert set(geotypes.__all__) - relations == {"Lit", "ROTATION_TOLERANCE", "SemanticError"}
+    assert set(geotypes.__all__) - relations == {
+        "Lit",
+        "ROTATION_TOLERANCE",
+        "SemanticError",
+        "get_rotation_tolerance",
+        "nearest_rotation_matrix",
+        "rotation_tolerance",
+    }
     assert Lit is typing.Literal
     assert all(isinstance(getattr(geotypes, name), type) for name in relations)
     with pytest.raises(AttributeError, match="no attribute 'Nope'"):
@@ -65,7 +73,13 @@ def test_every_operation_is_installed_with_its_params() -> None:
         table = {op.name for op in rules.operations_of(name)}
         public = {n for n in vars(cls(name)) if not n.startswith("_")}
         slots = set(rules.RELATIONS[name].slots)
-        assert public - slots - table <= {"from_rotation_translation"}, name
+        representations = set()
+        if name in ("OrientationCoord", "PoseCoord"):
+            suffix = "_translation" if name == "PoseCoord" else ""
+            representations = {
+                f"{way}_{rep.name}{suffix}" for rep in REPRESENTATIONS for way in ("from", "as")
+            } | {"as_matrix", "as_rotation_translation", "from_rotation_translation"}
+        assert public - slots - table <= representations, name
 
 
 def test_properties_and_names() -> None:
