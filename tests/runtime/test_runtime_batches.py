@@ -118,7 +118,8 @@ def test_len_index_iter() -> None:
         single[0]
     with pytest.raises(TypeError):
         iter(single).__next__()
-    assert bool(single) and bool(batch[:0])
+    assert bool(single)
+    assert bool(batch[:0])
     assert single.batch_shape == ()
 
 
@@ -169,7 +170,7 @@ def test_constructors_build_batches() -> None:
         "e", "a", "C", "f", "b", "D", "b", [0, 0, 1], np.linspace(0, 1, 7), [1, 2, 3]
     )
     assert pose.batch_shape == (7,)
-    axis, angle, p = pose.as_axis_angle_translation()
+    _, angle, p = pose.as_axis_angle_translation()
     np.testing.assert_allclose(angle, np.linspace(0, 1, 7), atol=1e-12)
     assert p.shape == (7, 3)
     twist = cls("TwistCoord")("e", "C", "D", "r", linear=np.zeros((2, 3)), angular=[1, 2, 3])

@@ -121,10 +121,12 @@ def test_pose_representations_round_trip(rotation: Rotation, p: np.ndarray) -> N
         assert again.names == pose.names
         np.testing.assert_allclose(np.asarray(again), np.asarray(pose), atol=1e-9)
         orientation = getattr(pose.orientation(), f"as_{rep.name}")(**keywords)
-        for a, b in zip(orientation if isinstance(orientation, tuple) else (orientation,), parts):
+        alone = orientation if isinstance(orientation, tuple) else (orientation,)
+        for a, b in zip(alone, parts[:-1], strict=True):
             np.testing.assert_allclose(a, b)
     r, t = pose.as_rotation_translation()
     np.testing.assert_array_equal(r, matrix)
+    np.testing.assert_array_equal(t, p)
     np.testing.assert_array_equal(pose.as_matrix(), np.asarray(pose))
 
 
@@ -261,7 +263,7 @@ def test_rotation_tolerance_is_configurable_in_a_block() -> None:
             OrientationCoord(*NAMES, np.stack([r, 1.01 * r]))
     assert geotypes.get_rotation_tolerance() == 1e-6
     for bad in (0.0, -1.0, 1.0, float("nan")):
-        with pytest.raises(ValueError), geotypes.rotation_tolerance(bad):
+        with pytest.raises(ValueError, match="tolerance"), geotypes.rotation_tolerance(bad):
             pass
 
 
