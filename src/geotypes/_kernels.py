@@ -68,7 +68,10 @@ def _matmul(a: Array, b: Array) -> Array:
 
 def _matvec(m: Array, v: Array) -> Array:
     """``m v`` for a matrix and a vector, or for stacks of them."""
-    result: Array = m.dot(v) if m.ndim == 2 and v.ndim == 1 else np.matmul(m, v[..., None])[..., 0]
+    if m.ndim == 2 and v.ndim == 1:
+        single: Array = m.dot(v)
+        return single
+    result: Array = np.einsum("...ij,...j->...i", m, v)  # faster than matmul on 3-vectors
     return result
 
 
