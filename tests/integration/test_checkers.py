@@ -27,6 +27,7 @@ from tests.integration.tools import BIN, EXAMPLES, ROOT, clean_env, in_ci, missi
 from tests.typecheck import harness
 
 DOC = ROOT / "docs" / "tools.md"
+README = ROOT / "README.md"
 TABLE = re.compile(r"<!-- checker-table:start -->\n(.*?)<!-- checker-table:end -->", re.S)
 EXPECT = re.compile(r"# expect: (?P<codes>geo-[\w-]+(?:, geo-[\w-]+)*)\s*$")
 
@@ -181,8 +182,12 @@ def measured(tmp_path_factory: pytest.TempPathFactory) -> dict[str, dict[str, tu
 
 
 def documented() -> dict[str, dict[str, str]]:
-    match = TABLE.search(DOC.read_text(encoding="utf-8"))
+    text = DOC.read_text(encoding="utf-8")
+    match = TABLE.search(text)
     assert match, f"no checker table in {DOC}"
+    readme = TABLE.search(README.read_text(encoding="utf-8"))
+    assert readme, f"no checker table in {README}"
+    assert readme.group(1) == match.group(1), f"the tables of {README} and {DOC} differ"
     lines = [line for line in match[1].splitlines() if line.startswith("|")]
     header = [cell.strip() for cell in lines[0].strip("|").split("|")]
     assert header[1:] == list(CHECKERS), header
