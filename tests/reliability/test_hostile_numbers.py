@@ -108,10 +108,8 @@ def test_clear_error_or_exact_numbers(kind: str, label: str, lead: tuple[int, ..
         assert (np.linalg.det(r) > 0).all(), "accepted a reflection"
 
 
-@pytest.mark.parametrize("lead", LEADS)
+@pytest.mark.parametrize("lead", [lead for lead in LEADS if lead])
 def test_nan_anywhere_in_a_batch_is_an_error(lead: tuple[int, ...]) -> None:
-    if not lead:
-        pytest.skip("a batch property")
     for kind in COORD_KINDS:
         good = np.asarray(numbers(kind, (6,), np.random.default_rng(2), 1.0))
         for index in range(6):
