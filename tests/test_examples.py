@@ -22,36 +22,21 @@ import shutil
 import subprocess
 import sys
 import textwrap
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import pytest
+
+from tests.typecheck.harness import OUTPUT, Diagnostic
+from tests.typing_pyright.runner import BASEDPYRIGHT, run_pyright
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = sorted((ROOT / "examples").glob("*.py"))
 MISTAKES = [path for path in EXAMPLES if path.stem.endswith("_mistake")]
 CORRECT = [path for path in EXAMPLES if path not in MISTAKES]
 
-BASEDPYRIGHT = shutil.which("basedpyright", path=str(Path(sys.executable).parent)) or shutil.which(
-    "basedpyright"
-)
 
 _EXPECT = re.compile(r"#\s*expect:\s*(?P<codes>geo-[\w-]+(?:\s*,\s*geo-[\w-]+)*)\s*$")
-_OUTPUT = re.compile(
-    r"^(?P<path>[^:]+):(?P<line>\d+): (?P<severity>error|note): (?P<message>.*?)"
-    r"(?:  \[(?P<code>[\w-]+)\])?$"
-)
-
-
-@dataclass(frozen=True)
-class Diagnostic:
-    line: int
-    severity: str
-    message: str
-    code: str | None
-
-
 def _ids(path: Path) -> str:
     return path.name
 
@@ -112,7 +97,7 @@ def mypy_output(tmp_path_factory: pytest.TempPathFactory) -> dict[str, list[Diag
         raise AssertionError(f"mypy crashed:\n{done.stdout}\n{done.stderr}")
     result: dict[str, list[Diagnostic]] = {path.name: [] for path in EXAMPLES}
     for text in done.stdout.splitlines():
-        match = _OUTPUT.match(text)
+        match = OUTPUT.match(text)
         assert match is not None, f"unexpected mypy output: {text!r}"
         result.setdefault(Path(match["path"]).name, []).append(
             Diagnostic(int(match["line"]), match["severity"], match["message"], match["code"])
@@ -215,19 +200,9 @@ def pyright_errors(tmp_path_factory: pytest.TempPathFactory) -> dict[str, set[in
     directory = tmp_path_factory.mktemp("pyright_examples")
     for path in EXAMPLES:
         shutil.copy(path, directory / path.name)
-    shutil.copytree(ROOT / "stubs" / "geotypes-stubs", directory / "typings" / "geotypes")
-    config = {"typeCheckingMode": "standard", "stubPath": "typings", "include": ["."]}
-    (directory / "pyrightconfig.json").write_text(json.dumps(config), encoding="utf-8")
-    done = subprocess.run(
-        [BASEDPYRIGHT, "--outputjson", "--pythonpath", sys.executable, "-p", str(directory)],
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=300,
-    )
-    report = json.loads(done.stdout)
+    diagnostics = run_pyright(directory)
     lines: dict[str, set[int]] = {path.name: set() for path in EXAMPLES}
-    for diag in report["generalDiagnostics"]:
+    for diag in diagnostics:
         if diag["severity"] == "error":
             name = Path(diag["file"]).name
             lines.setdefault(name, set()).add(diag["range"]["start"]["line"] + 1)

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import importlib.util
 import os
-import re
 import subprocess
 import sys
 import traceback
@@ -19,20 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from tests.reliability.programs import Line, Program
-from tests.typecheck.harness import CONFIG
-
-_OUTPUT = re.compile(
-    r"^(?P<path>[^:]+):(?P<line>\d+): (?P<severity>error|note): (?P<message>.*?)"
-    r"(?:  \[(?P<code>[\w-]+)\])?$"
-)
-
-
-@dataclass(frozen=True, order=True)
-class Diagnostic:
-    line: int
-    severity: str
-    message: str
-    code: str | None
+from tests.typecheck.harness import CONFIG, OUTPUT, Diagnostic
 
 
 @dataclass
@@ -95,7 +81,7 @@ def parse(stdout: str) -> tuple[dict[Path, list[Diagnostic]], list[str]]:
     found: dict[Path, list[Diagnostic]] = {}
     strange: list[str] = []
     for text in stdout.splitlines():
-        match = _OUTPUT.match(text)
+        match = OUTPUT.match(text)
         if match is None:
             strange.append(text)
             continue

@@ -25,7 +25,8 @@ CASES = HERE / "cases"
 CONFIG = HERE / "mypy.ini"
 
 _EXPECT = re.compile(r"^\s*# (?:E\[(?P<code>[\w-]+)\]|(?P<note>N)): (?P<message>.*)$")
-_OUTPUT = re.compile(
+#: One line of mypy's output (``--no-pretty --show-error-codes``).
+OUTPUT = re.compile(
     r"^(?P<path>[^:]+):(?P<line>\d+): (?P<severity>error|note): (?P<message>.*?)"
     r"(?:  \[(?P<code>[\w-]+)\])?$"
 )
@@ -89,7 +90,7 @@ def run_mypy(paths: list[Path], *extra: str, cache_dir: Path) -> dict[Path, list
         raise AssertionError(f"mypy crashed:\n{done.stdout}\n{done.stderr}")
     result: dict[Path, list[Diagnostic]] = {path.resolve(): [] for path in paths}
     for text in done.stdout.splitlines():
-        match = _OUTPUT.match(text)
+        match = OUTPUT.match(text)
         if match is None:
             raise AssertionError(f"unexpected mypy output: {text!r}")
         path = Path(match["path"]).resolve()

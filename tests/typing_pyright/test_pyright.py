@@ -7,20 +7,13 @@ basedpyright run against the source tree's ``stubs/geotypes-stubs`` (copied as a
 
 from __future__ import annotations
 
-import json
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from .cases import ROOT, Case, write_cases
-
-BASEDPYRIGHT = shutil.which("basedpyright", path=str(Path(sys.executable).parent)) or shutil.which(
-    "basedpyright"
-)
+from .cases import Case, write_cases
+from .runner import BASEDPYRIGHT, run_pyright
 
 pytestmark = pytest.mark.skipif(
     BASEDPYRIGHT is None, reason="basedpyright is not installed (pip install geotypes[test])"
@@ -46,24 +39,6 @@ def plain(name: str) -> None:
 pinned = OrientationCoord("a", "C", "b", "D", "c", [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
 reveal_type(pinned)
 """
-
-
-def run_pyright(directory: Path) -> list[dict[str, Any]]:
-    assert BASEDPYRIGHT is not None
-    typings = directory / "typings"
-    shutil.copytree(ROOT / "stubs" / "geotypes-stubs", typings / "geotypes")
-    config = {"typeCheckingMode": "standard", "stubPath": "typings", "include": ["."]}
-    (directory / "pyrightconfig.json").write_text(json.dumps(config), encoding="utf-8")
-    proc = subprocess.run(
-        [BASEDPYRIGHT, "--outputjson", "--pythonpath", sys.executable, "-p", str(directory)],
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=300,
-    )
-    report = json.loads(proc.stdout)
-    diagnostics: list[dict[str, Any]] = report["generalDiagnostics"]
-    return diagnostics
 
 
 @pytest.fixture(scope="module")
