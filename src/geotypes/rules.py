@@ -803,7 +803,12 @@ _ROWS: list[Operation] = [
         "twist.coord_frame = self.ref_orientation_frame",
         ("PoseCoord", _self_slots("PoseCoord")),
         "pose_integrate",
-        "Move the pose along the twist for dt seconds.",
+        "Move the pose along the twist for dt seconds, exactly for a constant twist. The "
+        "twist held constant is the argument as given: v, the velocity of the pose's point "
+        "e, and w, the angular velocity, both expressed in the reference orientation frame "
+        "[b]. Then p(dt) = p + v dt and R(dt) = exp([w]x dt) R (Rodrigues). A constant "
+        "body twist (constant v and w in [a]) is not constant in [b]: integrate it in "
+        "small steps, re-expressing it each step.",
         semantic=False,
     ),
     # ------------------------------------------------- Force, torque and wrench

@@ -444,7 +444,7 @@ class PoseCoord(Generic[_Point, _OrientationFrame, _Body, _RefPoint, _RefOrienta
     def transform(self, position: PositionCoord[_PositionPoint, _PositionBody, _Point, _Body, _OrientationFrame]) -> PositionCoord[_PositionPoint, _PositionBody, _RefPoint, _RefBody, _CoordFrame]:
         """Map the position of x|X w.r.t. e|C in [a] to x|X w.r.t. f|D in [b]: R p_arg + p."""
     def integrate(self, twist: TwistCoord[_Point, _Body, _RefBody, _RefOrientationFrame], dt: float) -> PoseCoord[_Point, _OrientationFrame, _Body, _RefPoint, _RefOrientationFrame, _RefBody, _CoordFrame]:
-        """Move the pose along the twist for dt seconds."""
+        """Move the pose along the twist for dt seconds, exactly for a constant twist. The twist held constant is the argument as given: v, the velocity of the pose's point e, and w, the angular velocity, both expressed in the reference orientation frame [b]. Then p(dt) = p + v dt and R(dt) = exp([w]x dt) R (Rodrigues). A constant body twist (constant v and w in [a]) is not constant in [b]: integrate it in small steps, re-expressing it each step."""
 
 
 class LinearVelocity(Generic[_Point, _Body, _RefBody]):
