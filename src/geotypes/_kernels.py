@@ -208,11 +208,7 @@ def matmul_other_self(m: Array, m_other: Array) -> Array:
 
 def matmul_self_other(m: Array, m_other: Array) -> Array:
     """M M_other: change of orientation frame (ᵇR_a2 = ᵇR_a ᵃR_a2)."""
-    if m.ndim == 2 and m_other.ndim == 2:
-        product: Array = m.dot(m_other)
-    else:
-        product = np.matmul(m, m_other)
-    return product
+    return matmul_other_self(m_other, m)
 
 
 # --------------------------------------------------------------------------

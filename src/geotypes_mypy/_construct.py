@@ -23,7 +23,8 @@ from mypy.types import (
 
 from geotypes.rules import Relation, format_name_error, format_violation
 from geotypes_mypy._codes import ERROR_CODES, NAME
-from geotypes_mypy._names import literal_of, names_of
+from geotypes_mypy._names import known_to_differ, literal_of, names_of
+from geotypes_mypy._operations import PACKAGE
 
 
 def _slot_type(typ: Type) -> Type | None:
@@ -65,11 +66,7 @@ def constructed(relation: Relation, ctx: FunctionContext | MethodContext) -> Typ
         slots = relation.slots
         given_names = names_of(args[slots.index(constraint.given[1])])
         expected_names = names_of(args[slots.index(constraint.expected[1])])
-        if (
-            given_names.values is not None
-            and expected_names.values is not None
-            and (len(given_names.values) != 1 or given_names.values != expected_names.values)
-        ):
+        if known_to_differ(given_names, expected_names):
             context: Context = ctx.context
             if constraint.given[1] in given:
                 context = given[constraint.given[1]][1]
@@ -82,4 +79,4 @@ def constructed(relation: Relation, ctx: FunctionContext | MethodContext) -> Typ
             )
     if isinstance(default, Instance):
         return default.copy_modified(args=args)
-    return ctx.api.named_generic_type(f"geotypes.{relation.name}", args)
+    return ctx.api.named_generic_type(f"{PACKAGE}.{relation.name}", args)

@@ -75,6 +75,13 @@ def names_of(typ: Type) -> Names:
     return Names(None, proper)
 
 
+def known_to_differ(given: Names, expected: Names) -> bool:
+    """Both are literal and the equality fails for some member (a union must hold one name)."""
+    if given.values is None or expected.values is None:
+        return False
+    return len(given.values) != 1 or given.values != expected.values
+
+
 def same_type_variable(a: Names, b: Names) -> bool:
     """Both slots hold the same type variable: equal whatever it is bound to."""
     ta, tb = get_proper_type(a.type), get_proper_type(b.type)

@@ -46,7 +46,7 @@ from geotypes.rules import (
     format_violation,
 )
 from geotypes_mypy._codes import ERROR_CODES, KIND, UNCHECKED
-from geotypes_mypy._names import Names, names_of, same_type_variable
+from geotypes_mypy._names import Names, known_to_differ, names_of, same_type_variable
 
 PACKAGE = "geotypes"
 #: At most this many combinations of union members are checked one by one.
@@ -131,7 +131,7 @@ def check_constraints(
             if not same_type_variable(given, expected):
                 unchecked.append(Violation(constraint, given, expected))
             continue
-        if len(given.values) != 1 or given.values != expected.values:
+        if known_to_differ(given, expected):
             broken.append(Violation(constraint, given, expected))
     return broken, unchecked
 
@@ -321,5 +321,3 @@ def loosen_class_attribute(op: Operation, ctx: AttributeContext) -> Type:
         return Overloaded([loosen(op, item) for item in callee.items])
     return ctx.default_attr_type
 
-
-MethodHook = Callable[[MethodContext], Type]
