@@ -16,6 +16,7 @@ from mypy.options import Options
 from mypy.plugin import (
     AnalyzeTypeContext,
     AttributeContext,
+    ClassDefContext,
     FunctionContext,
     FunctionSigContext,
     MethodContext,
@@ -49,6 +50,7 @@ from geotypes_mypy._operations import (
     super_call,
 )
 from geotypes_mypy._partial import PARTIAL, partial_hook
+from geotypes_mypy._variance import covariant_names
 
 __version__ = "0.1.0"
 
@@ -327,6 +329,14 @@ class GeotypesPlugin(Plugin):
         self.settings = _config.load_or_exit(options.config_file)
         self.user_functions = UserFunctions(self, options, _guarded)
         self._operations: dict[str, Operation | None] = {}
+
+    def get_customize_class_mro_hook(
+        self, fullname: str
+    ) -> Callable[[ClassDefContext], None] | None:
+        """The relation classes' names are covariant for mypy (see ``_variance``)."""
+        if fullname not in _RELATION_FULLNAMES:
+            return None
+        return covariant_names
 
     def report_config_data(self, ctx: ReportConfigContext) -> Any:
         """The table's fingerprint and the settings: editing either invalidates mypy's cache."""
