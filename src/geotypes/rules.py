@@ -18,7 +18,7 @@ from __future__ import annotations
 import hashlib
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Final
+from typing import Final, NamedTuple
 
 __all__ = [
     "CODES",
@@ -40,11 +40,13 @@ __all__ = [
     "form_code",
     "format_call_unchecked",
     "format_call_violation",
+    "format_elements_unchecked",
     "format_form_error",
     "format_kind_error",
     "format_name_error",
     "format_unchecked",
     "format_violation",
+    "one_of",
     "operations_of",
     "quote",
 ]
@@ -1057,6 +1059,10 @@ UNCHECKED: Final = (
     "{operation}: cannot check statically that the {given} equals the {expected}: "
     "{got} is not a literal name (the runtime checks it)"
 )
+UNCHECKED_ELEMENTS: Final = (
+    "{operation}: cannot check the names in argument {name!r}: {got} is not a list, "
+    "tuple, set or mapping (neither mypy nor the runtime reads its elements)"
+)
 
 
 def _role(operation: Operation | None, operand: str) -> str:
@@ -1158,10 +1164,23 @@ def format_unchecked(
 # A user's function annotated with relation types is an operation too: its
 # constraints are the equalities its annotations state, between an argument's
 # slot and a literal of its parameter, or a type variable's first name.
-#: Where a name of a call comes from: ``(role, parameter name, slot)``; role is
-#: ``argument`` (as given), ``parameter`` (as declared), ``result`` (as returned)
-#: or ``return`` (the declared return type); slot is None for a bare name.
-CallRef = tuple[str, str | None, Slot | None]
+class CallRef(NamedTuple):
+    """Where a name of a call comes from.
+
+    ``role`` is ``argument`` (as given), ``parameter`` (as declared), ``result`` (as
+    returned) or ``return`` (the declared return type); ``slot`` is None for a bare
+    name. A relation held in a parameter (``xs: list[PoseCoord[C, ...]]``) has an
+    ``element``: ``"element"`` for a collection's, ``"value"`` for a mapping's, the
+    position for a fixed tuple's; ``nth`` tells two elements apart (never shown:
+    a variable of type ``list[...]`` has no positions the checker knows).
+    """
+
+    role: str
+    name: str | None
+    slot: Slot | None
+    element: str | int | None = None
+    nth: int | None = None
+
 
 _CALL_ROLES: Final[dict[str, str]] = {
     "argument": "argument {name!r}",
@@ -1169,12 +1188,30 @@ _CALL_ROLES: Final[dict[str, str]] = {
     "result": "the result",
     "return": "the return type",
 }
+#: An element of an argument (``an element of argument 'xs'``), of a parameter
+#: (``the elements of parameter 'xs'``), and of the same argument as another one.
+_ELEMENT_ROLES: Final[dict[str, tuple[str, str, str, str]]] = {
+    "element": ("an element", "the elements", "another element", "the same element"),
+    "value": ("a value", "the values", "another value", "the same value"),
+}
 
 
-def call_phrase(ref: CallRef) -> str:
-    """``body of argument 'pose'``, ``argument 'child'``, ``body of the result``."""
-    role, name, slot = ref
+def call_phrase(ref: CallRef, other: CallRef | None = None) -> str:
+    """``body of argument 'pose'``, ``argument 'child'``, ``body of the result``,
+    ``body of an element of argument 'xs'`` (``other``: the phrase it is compared
+    with, when both are elements of one argument)."""
+    role, name, slot, element, nth = CallRef(*ref)
     where = _CALL_ROLES[role].format(name=name)
+    if isinstance(element, int):
+        where = f"element {element} of {where}"
+    elif element is not None:
+        one, every, another, same = _ELEMENT_ROLES[element]
+        twin = CallRef(*other) if other is not None else None
+        if twin is not None and (twin.role, twin.name, twin.element) == (role, name, element):
+            one = same if twin.nth == nth else another
+        elif role != "argument":
+            one = every
+        where = f"{one} of {where}"
     if slot is None:
         return where.removeprefix("the ")
     return f"{SLOT_LABELS[slot]} of {where}"
@@ -1197,7 +1234,7 @@ def format_call_violation(
     return VIOLATION.format(
         operation=function,
         given=call_phrase(given),
-        expected=call_phrase(expected),
+        expected=call_phrase(expected, given),
         want=want,
         got=got,
     )
@@ -1206,13 +1243,26 @@ def format_call_violation(
 def format_call_unchecked(function: str, given: CallRef, expected: CallRef, got: str) -> str:
     """The opt-in note that an equality in a call holds a non-literal name."""
     return UNCHECKED.format(
-        operation=function, given=call_phrase(given), expected=call_phrase(expected), got=got
+        operation=function,
+        given=call_phrase(given),
+        expected=call_phrase(expected, given),
+        got=got,
     )
+
+
+def format_elements_unchecked(function: str, name: str | None, got: str) -> str:
+    """The opt-in note that the relations in an argument cannot be read (a generator)."""
+    return UNCHECKED_ELEMENTS.format(operation=function, name=name, got=got)
 
 
 def quote(name: str) -> str:
     """How a name appears in messages."""
     return f'"{name}"'
+
+
+def one_of(names: frozenset[str]) -> str:
+    """The names a constrained type variable allows, as messages show them."""
+    return "one of " + ", ".join(quote(name) for name in sorted(names))
 
 
 def _table_hash() -> str:
@@ -1221,7 +1271,7 @@ def _table_hash() -> str:
         digest.update(repr(relation).encode())
     for op in _ROWS:
         digest.update(repr(op).encode())
-    for template in (VIOLATION, KIND_ERROR, NAME_ERROR, FORM_ERROR, UNCHECKED):
+    for template in (VIOLATION, KIND_ERROR, NAME_ERROR, FORM_ERROR, UNCHECKED, UNCHECKED_ELEMENTS):
         digest.update(template.encode())
     return digest.hexdigest()[:16]
 

@@ -17,8 +17,14 @@ type parameter" or a bare ``[arg-type]``. So, for each call:
    with the table's wording (``rules.format_call_violation``) and the family's
    code, and returns the declared return type with the names bound.
 
-Signatures this cannot follow (a name type variable nested in another generic,
-``list[PoseCoord[C, ...]]``, or constrained to values) are left to mypy.
+A parameter may also hold its relations one level down (:class:`Holder`): the
+elements of a collection (``list``, ``Sequence``, ``Iterable``, ``tuple[X, ...]``,
+a set), the values of a mapping, the positions of a fixed tuple. The elements of
+a display (``[a_b, b_c]``) or of a variable of a collection type are checked as
+arguments of their own (``an element of argument 'xs'``); an iterable that is no
+collection (a generator) is not read, here or at run time: ``geo-unchecked`` says
+so. Signatures this cannot follow (a name type variable nested deeper, or outside
+a relation slot) are left to mypy.
 """
 
 from __future__ import annotations
@@ -34,10 +40,15 @@ from mypy.nodes import (
     FUNC_NO_INFO,
     Context,
     Decorator,
+    DictExpr,
     Expression,
     FuncDef,
+    ListExpr,
     OverloadedFuncDef,
+    SetExpr,
+    StarExpr,
     SymbolNode,
+    TupleExpr,
     TypeInfo,
 )
 from mypy.options import Options
@@ -55,6 +66,8 @@ from mypy.types import (
     AnyType,
     CallableType,
     Instance,
+    LiteralType,
+    TupleType,
     Type,
     TypeOfAny,
     TypeVarId,
@@ -70,9 +83,12 @@ from geotypes.rules import (
     call_family,
     format_call_unchecked,
     format_call_violation,
+    format_elements_unchecked,
+    one_of,
+    quote,
 )
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
-from geotypes_mypy._names import Names, names_of
+from geotypes_mypy._names import Names, literal_of, names_of
 from geotypes_mypy._operations import PACKAGE
 from geotypes_mypy._typevars import is_name, names_differ, variable_of
 
@@ -105,12 +121,54 @@ def _items(typ: Type) -> list[Type]:
     return [proper]
 
 
+#: The containers whose elements the check reads (display or variable), by kind.
+_MAPPING = "typing.Mapping"
+_ITERABLE = "typing.Iterable"
+#: The collections a variable's elements are read from (an Iterable alone may be a
+#: generator: neither the plugin nor the runtime consumes it).
+_COLLECTIONS = ("typing.Sequence", "typing.AbstractSet", _MAPPING)
+
+
+def _supertype_args(instance: Instance, fullname: str) -> tuple[Type, ...] | None:
+    base = next((b for b in instance.type.mro if b.fullname == fullname), None)
+    if base is None:
+        return None
+    return tuple(map_instance_to_supertype(instance, base).args)
+
+
+def held_types(typ: Instance | TupleType) -> tuple[str, tuple[Type, ...]] | None:
+    """What a container annotation holds: ``("value", (V,))`` for a mapping,
+    ``("element", (X,))`` for another iterable, ``(0, (X, Y))`` for a fixed tuple."""
+    if isinstance(typ, TupleType):
+        return "tuple", tuple(typ.items)
+    values = _supertype_args(typ, _MAPPING)
+    if values is not None and len(values) == 2:
+        return "value", (values[1],)
+    elements = _supertype_args(typ, _ITERABLE)
+    if elements is not None and len(elements) == 1:
+        return "element", elements
+    return None
+
+
+def _relation_items(typ: Type, depth: int = 1) -> Iterator[Instance]:
+    """The relations a type holds: its own union members, and (``depth`` levels
+    down) those of a container's elements or values."""
+    for item in _items(typ):
+        if isinstance(item, Instance) and relation_of(item) is not None:
+            yield item
+        elif depth and isinstance(item, (Instance, TupleType)):
+            held = held_types(item)
+            if held is not None:
+                for element in held[1]:
+                    yield from _relation_items(element, depth - 1)
+
+
 def mentions_relations(signature: CallableType) -> bool:
-    """The signature has a relation among its parameters or its return type (cheap)."""
+    """The signature has a relation among its parameters (or their elements) or its
+    return type (cheap)."""
     for typ in (*signature.arg_types, signature.ret_type):
-        for item in _items(typ):
-            if isinstance(item, Instance) and relation_of(item) is not None:
-                return True
+        if next(_relation_items(typ), None) is not None:
+            return True
     return False
 
 
@@ -148,14 +206,29 @@ def label_of(node: SymbolNode | None, fullname: str) -> str:
     return fullname.rpartition(".")[2]
 
 
+Relations = tuple[tuple[str, Instance], ...]
+
+
+@dataclass(frozen=True)
+class Holder:
+    """Relations a parameter holds one level down: ``kind`` is ``"element"`` (a
+    collection's), ``"value"`` (a mapping's) or ``"tuple"`` (a fixed tuple's, one
+    entry of ``items`` per position; else one entry)."""
+
+    kind: str
+    items: tuple[Relations, ...]
+
+
 @dataclass(frozen=True)
 class Formal:
-    """One parameter: a bare name (``child: C``) or relations (one per union member)."""
+    """One parameter: a bare name (``child: C``), relations (one per union member),
+    or relations held in a container (``xs: list[PoseCoord[C, ...]]``)."""
 
     index: int
     name: str | None
     variable: TypeVarType | None = None
-    relations: tuple[tuple[str, Instance], ...] = ()
+    relations: Relations = ()
+    holders: tuple[Holder, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -174,7 +247,7 @@ class Plan:
         for formal in self.formals:
             typ = arg_types[formal.index]
             if formal.variable is not None:
-                arg_types[formal.index] = formal.variable.upper_bound
+                arg_types[formal.index] = _loose_name(formal.variable)
             else:
                 arg_types[formal.index] = _loosen_relations(typ, loose)
         return self.signature.copy_modified(
@@ -183,26 +256,41 @@ class Plan:
         )
 
 
+def _loose_name(variable: TypeVarType) -> Type:
+    """A bare name's type for mypy: its bound (``str`` for a variable over literals)."""
+    for value in variable.values:
+        literal = literal_of(_items(value)[0])
+        if isinstance(literal, LiteralType):
+            return literal.fallback
+    return variable.upper_bound
+
+
 def _loosen_relations(typ: Type, loose: Type) -> Type:
     proper = get_proper_type(typ)
     if isinstance(proper, UnionType):
         return UnionType.make_union([_loosen_relations(item, loose) for item in proper.items])
-    if isinstance(proper, Instance) and proper.args and relation_of(proper) is not None:
-        return proper.copy_modified(args=[loose] * len(proper.args))
+    if isinstance(proper, TupleType):
+        return proper.copy_modified(items=[_loosen_relations(i, loose) for i in proper.items])
+    if isinstance(proper, Instance) and proper.args:
+        if relation_of(proper) is not None:
+            return proper.copy_modified(args=[loose] * len(proper.args))
+        return proper.copy_modified(args=[_loosen_relations(a, loose) for a in proper.args])
     return typ
 
 
 def _name_variables(signature: CallableType) -> dict[TypeVarId, TypeVarType]:
-    """The signature's own type variables that stand for names (in a relation slot)."""
+    """The signature's own type variables that stand for names (in a relation slot, or
+    a container's relation slot); constrained ones only to literal names."""
     candidates = {
-        v.id: v for v in signature.variables if isinstance(v, TypeVarType) and not v.values
+        v.id: v
+        for v in signature.variables
+        if isinstance(v, TypeVarType) and all(_literal_constraint(c) for c in v.values)
     }
     found: dict[TypeVarId, TypeVarType] = {}
     for typ in (*signature.arg_types, signature.ret_type):
-        for item in _items(typ):
-            related = relation_of(item) if isinstance(item, Instance) else None
-            if related is None:
-                continue
+        for item in _relation_items(typ):
+            related = relation_of(item)
+            assert related is not None
             for arg in related[1].args:
                 variable = get_proper_type(arg)
                 if isinstance(variable, TypeVarType) and variable.id in candidates:
@@ -210,31 +298,73 @@ def _name_variables(signature: CallableType) -> dict[TypeVarId, TypeVarType]:
     return found
 
 
+def _literal_constraint(constraint: Type) -> bool:
+    """A constraint of a type variable over names: string literals (or a union of them)."""
+    return names_of(constraint).values is not None
+
+
+def _relations_of(typ: Type, variables: dict[TypeVarId, TypeVarType]) -> Relations | None:
+    """The relations among a type's union members, None if a name variable is used
+    where the check cannot follow it (nested deeper, or outside a relation slot)."""
+    relations: list[tuple[str, Instance]] = []
+    for item in _items(typ):
+        related = relation_of(item) if isinstance(item, Instance) else None
+        if related is None:
+            if _uses(item, variables):
+                return None
+            continue
+        if any(
+            _uses(arg, variables) and not isinstance(get_proper_type(arg), TypeVarType)
+            for arg in related[1].args
+        ):
+            return None
+        relations.append(related)
+    return tuple(relations)
+
+
+def _formal(
+    index: int, name: str | None, typ: Type, variables: dict[TypeVarId, TypeVarType]
+) -> Formal | bool | None:
+    """The formal of a parameter; None if it holds no relation; False if the check
+    cannot follow its name variables (then the whole call is left to mypy)."""
+    proper = get_proper_type(typ)
+    if isinstance(proper, TypeVarType) and proper.id in variables:
+        return Formal(index, name, variable=proper)
+    relations: list[tuple[str, Instance]] = []
+    holders: list[Holder] = []
+    for item in _items(proper):
+        if isinstance(item, Instance) and relation_of(item) is not None:
+            direct = _relations_of(item, variables)
+            if direct is None:
+                return False
+            relations.extend(direct)
+            continue
+        held = held_types(item) if isinstance(item, (Instance, TupleType)) else None
+        if held is None:
+            if _uses(item, variables):
+                return False
+            continue
+        kind, types = held
+        items = [_relations_of(t, variables) for t in types]
+        if any(i is None for i in items):
+            return False
+        if any(items):
+            holders.append(Holder(kind, tuple(i or () for i in items)))
+    if not relations and not holders:
+        return None
+    return Formal(index, name, relations=tuple(relations), holders=tuple(holders))
+
+
 def plan_of(label: str, signature: CallableType) -> Plan | None:
     """The plan of a call of ``signature``, or None to leave the call to mypy."""
     variables = _name_variables(signature)
     formals: list[Formal] = []
     for index, typ in enumerate(signature.arg_types):
-        name = signature.arg_names[index]
-        proper = get_proper_type(typ)
-        if isinstance(proper, TypeVarType) and proper.id in variables:
-            formals.append(Formal(index, name, variable=proper))
-            continue
-        relations: list[tuple[str, Instance]] = []
-        for item in _items(proper):
-            related = relation_of(item) if isinstance(item, Instance) else None
-            if related is None:
-                if _uses(item, variables):
-                    return None  # a name variable where we cannot follow it
-                continue
-            if any(
-                _uses(arg, variables) and not isinstance(get_proper_type(arg), TypeVarType)
-                for arg in related[1].args
-            ):
-                return None
-            relations.append(related)
-        if relations:
-            formals.append(Formal(index, name, relations=tuple(relations)))
+        formal = _formal(index, signature.arg_names[index], typ, variables)
+        if formal is False:
+            return None
+        if isinstance(formal, Formal):
+            formals.append(formal)
     if not formals:
         return None
     return Plan(label, signature, tuple(formals), frozenset(variables))
@@ -284,16 +414,35 @@ class _Call:
                 label, given_ref, expected_ref, expected.shown(), given.shown()
             )
             self.fail(message, at, call_family(given_ref, expected_ref))
+            self.union_note(given, expected, at)
         elif not (is_name(given) and is_name(expected)):
             unknown = given if not is_name(given) else expected
-            message = format_call_unchecked(label, given_ref, expected_ref, unknown.shown())
-            if message not in self.reported and not self.quiet:
-                self.reported.add(message)
-                self.ctx.api.fail(message, at, code=UNCHECKED)
+            self.unchecked(
+                format_call_unchecked(label, given_ref, expected_ref, unknown.shown()), at
+            )
+
+    def unchecked(self, message: str, at: Context) -> None:
+        if message not in self.reported and not self.quiet:
+            self.reported.add(message)
+            self.ctx.api.fail(message, at, code=UNCHECKED)
+
+    def union_note(self, given: Names, expected: Names, at: Context) -> None:
+        """A union of literals on both sides: say how to relate the two slots."""
+        values = given.values
+        if values is None or len(values) < 2 or values != expected.values or self.quiet:
+            return
+        members = ", ".join(f"Literal[{quote(value)}]" for value in sorted(values))
+        note = UNION_NOTE.format(names=given.shown(), members=members)
+        if note not in self.reported:
+            self.reported.add(note)
+            _note(self.ctx, note, at)
 
     def observe(self, variable: TypeVarType, given: Names, ref: CallRef, at: Context) -> None:
         """A name typed by a name variable: the first one binds it, the others must equal
-        it (the first in the same slot, if any: a body is compared with a body)."""
+        it (the first in the same slot, if any: a body is compared with a body). A
+        constrained variable takes only one of its constraints."""
+        if variable.values and not self.constrained(variable, given, ref, at):
+            return
         key = (variable.id, ref[2])
         same_slot = self.slots.setdefault(key, _Bound(given, ref))
         first = self.bindings.get(variable.id)
@@ -310,6 +459,24 @@ class _Call:
             return
         self.compare(given, ref, reference.names, reference.ref, at)
 
+    def constrained(self, variable: TypeVarType, given: Names, ref: CallRef, at: Context) -> bool:
+        """A known name fits one constraint of ``variable`` (else report it, no binding)."""
+        if given.values is None:
+            return True
+        allowed = [names_of(value).values or frozenset() for value in variable.values]
+        if any(given.values <= names for names in allowed):
+            return True
+        choices = frozenset().union(*allowed)
+        self.broken += 1
+        declared = ref._replace(role="parameter")
+        if ref.slot is None:
+            declared = CallRef("parameter", ref.name, None)
+        message = format_call_violation(
+            self.plan.label, ref, declared, one_of(choices), given.shown()
+        )
+        self.fail(message, at, call_family(ref, declared) if ref.slot else "geo-point")
+        return False
+
     def declared(self, given: Names, ref: CallRef, declared: Type, at: Context) -> None:
         """A slot annotated with a literal (or a type variable of the caller's scope)."""
         expected = names_of(declared)
@@ -318,24 +485,43 @@ class _Call:
                 return  # a name the annotation allows
         elif variable_of(expected) is None:
             return  # str, Any: the annotation says nothing
-        self.compare(given, ref, expected, ("parameter", ref[1], ref[2]), at)
+        self.compare(given, ref, expected, ref._replace(role="parameter"), at)
 
-    def argument(self, formal: Formal, actual: Type, at: Context) -> None:
+    def argument(self, formal: Formal, actual: Type, at: Expression) -> None:
         name = formal.name
         if formal.variable is not None:
-            self.observe(formal.variable, names_of(actual), ("argument", name, None), at)
+            self.observe(formal.variable, names_of(actual), CallRef("argument", name, None), at)
             return
-        for relation, given_slots in _relation_views(actual, formal.relations):
+        if self.relation(formal.relations, actual, CallRef("argument", name, None), at):
+            return
+        for holder in formal.holders:
+            elements = _elements(holder, actual, at, self.ctx)
+            if elements is None:
+                continue
+            if isinstance(elements, str):
+                self.unchecked(format_elements_unchecked(self.plan.label, name, elements), at)
+                return
+            for nth, (relations, element, typ, where) in enumerate(elements):
+                ref = CallRef("argument", name, None, element, nth)
+                self.relation(relations, typ, ref, where)
+            return
+
+    def relation(self, relations: Relations, actual: Type, ref: CallRef, at: Context) -> bool:
+        """Check the slots of a relation against the parameter's; False if not one."""
+        found = False
+        for relation, given_slots in _relation_views(actual, relations):
+            found = True
             slots = RELATIONS[relation].slots
-            declared_slots = dict(formal.relations)[relation].args
+            declared_slots = dict(relations)[relation].args
             for slot, declared, given_type in zip(slots, declared_slots, given_slots, strict=True):
                 given = names_of(given_type)
-                ref: CallRef = ("argument", name, slot)
+                slot_ref = ref._replace(slot=slot)
                 variable = get_proper_type(declared)
                 if isinstance(variable, TypeVarType) and variable.id in self.plan.variables:
-                    self.observe(variable, given, ref, at)
+                    self.observe(variable, given, slot_ref, at)
                 else:
-                    self.declared(given, ref, declared, at)
+                    self.declared(given, slot_ref, declared, at)
+        return found
 
     def result(self, default: Type) -> Type:
         env: dict[TypeVarId, Type] = {}
@@ -345,9 +531,79 @@ class _Call:
         return expand_type(default, env)
 
 
-def _relation_views(
-    actual: Type, relations: tuple[tuple[str, Instance], ...]
-) -> Iterator[tuple[str, tuple[Type, ...]]]:
+#: Both slots hold the same union: each member is checked against each other member.
+UNION_NOTE = (
+    "hint: {names} is a union, so the two slots may hold different members; to say "
+    'they hold the same one, use a constrained type variable (Name = TypeVar("Name", '
+    "{members})) or a generic function"
+)
+
+#: One element a holder's argument gives: the relations allowed there, the element
+#: (``"element"``, ``"value"`` or a position), its type and where to report it.
+Element = tuple[Relations, str | int, Type, Context]
+
+
+def _elements(
+    holder: Holder, actual: Type, expr: Expression, ctx: FunctionContext | MethodContext
+) -> list[Element] | str | None:
+    """The elements of an argument as the holder reads them: from a display, a tuple
+    or a collection's element type; a string (what the argument is) if they cannot be
+    read (a generator, an iterable alone); None if the argument is not of this kind."""
+    proper = get_proper_type(actual)
+    if isinstance(proper, AnyType):
+        return None
+    if holder.kind == "tuple":
+        if isinstance(proper, TupleType) and len(proper.items) == len(holder.items):
+            return [
+                (r, i, t, expr)
+                for i, (r, t) in enumerate(zip(holder.items, proper.items, strict=True))
+            ]
+        return None
+    (relations,) = holder.items
+    element: str = holder.kind
+    display = _display_items(expr, holder.kind)
+    if display is not None:
+        found: list[Element] = []
+        for item in display:
+            typ = _type_of(item, ctx)
+            if item is None or typ is None:
+                return "a display with a splat"
+            found.append((relations, element, typ, item))
+        return found
+    if isinstance(proper, TupleType) and holder.kind == "element":
+        return [(relations, element, t, expr) for t in proper.items]
+    if not isinstance(proper, Instance):
+        return None
+    held = held_types(proper)
+    if held is None or (held[0] == "value") != (holder.kind == "value"):
+        return None
+    if not any(_supertype_args(proper, name) is not None for name in _COLLECTIONS):
+        return f"{proper.type.name}"
+    return [(relations, element, held[1][0], expr)]
+
+
+def _display_items(expr: Expression, kind: str) -> list[Expression | None] | None:
+    """The items of a list, tuple or set display (the values of a dict display); None
+    for a splat (``*xs``, ``**mapping``)."""
+    if kind == "element" and isinstance(expr, (ListExpr, TupleExpr, SetExpr)):
+        return [None if isinstance(item, StarExpr) else item for item in expr.items]
+    if kind == "value" and isinstance(expr, DictExpr):
+        return [None if key is None else value for key, value in expr.items]
+    return None
+
+
+def _type_of(item: Expression | None, ctx: FunctionContext | MethodContext) -> Type | None:
+    """The type mypy inferred for an item of a display (None: a splat)."""
+    if item is None:
+        return None
+    if isinstance(ctx.api, TypeChecker):
+        found = ctx.api.lookup_type_or_none(item)
+        if found is not None:
+            return found
+    return AnyType(TypeOfAny.special_form)
+
+
+def _relation_views(actual: Type, relations: Relations) -> Iterator[tuple[str, tuple[Type, ...]]]:
     """The actual argument as the relations the parameter allows (each union member)."""
     for item in _items(actual):
         if not isinstance(item, Instance):
