@@ -9,8 +9,14 @@ the names of the result against the return annotation, and raises
 a slot annotated with a literal must hold that name; every slot or bare name
 typed by one type variable must hold the first name seen (parameters in order,
 then slots in order). Two bare names alone make no geometric claim: differing,
-the variable then binds to the next name seen. Names annotated ``str`` or
-``Any``, and arguments of another kind (mypy reports those), are not checked.
+the variable then binds to the next name seen. A constrained type variable
+takes one of its constraints. Names annotated ``str`` or ``Any``, and arguments
+of another kind (mypy reports those), are not checked.
+
+Relations held one level down (``xs: list[PoseCoord[C, ...]]``, a ``Sequence``,
+``Iterable``, ``tuple``, set or ``Mapping``) are checked element by element when
+the argument is a collection (a sequence, a set, a mapping); an iterator or a
+generator is never consumed, so it is not checked (the plugin's geo-unchecked).
 
 The annotations are resolved once, at the first call (``typing.get_type_hints``),
 so a call costs a look-up per relation slot on top of the call.
@@ -23,6 +29,7 @@ import inspect
 import sys
 import types
 import typing
+from collections import abc
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from typing import Any, TypeVar, Union, cast
@@ -48,13 +55,41 @@ class _Relation:
 
 
 @dataclass(frozen=True)
+class _Holder:
+    """Relations a parameter holds one level down (as the plugin's ``Holder``):
+    ``kind`` is ``"element"``, ``"value"`` or ``"tuple"`` (one entry per position)."""
+
+    kind: str
+    items: tuple[tuple[_Relation, ...], ...]
+
+    def elements(self, value: object) -> Iterator[tuple[tuple[_Relation, ...], str | int, object]]:
+        """The relations allowed, the element and the value of each element of
+        ``value`` (none if it is no collection of this kind: never consumed)."""
+        if self.kind == "tuple":
+            if isinstance(value, tuple) and len(value) == len(self.items):
+                for position, (relations, item) in enumerate(zip(self.items, value, strict=True)):
+                    yield relations, position, item
+            return
+        (relations,) = self.items
+        if self.kind == "value":
+            if isinstance(value, abc.Mapping):
+                for item in value.values():
+                    yield relations, "value", item
+        elif isinstance(value, (abc.Sequence, abc.Set)) and not isinstance(value, (str, bytes)):
+            for item in value:
+                yield relations, "element", item
+
+
+@dataclass(frozen=True)
 class _Formal:
-    """A parameter: a bare name (``child: C``) or relations (a union's members)."""
+    """A parameter: a bare name (``child: C``), relations (a union's members), or
+    relations held in a container (``xs: list[PoseCoord[C, ...]]``)."""
 
     name: str
     kind: inspect._ParameterKind
     variable: TypeVar | None
     relations: tuple[_Relation, ...]
+    holders: tuple[_Holder, ...] = ()
 
 
 def _union_members(annotation: object) -> tuple[object, ...]:
@@ -96,12 +131,50 @@ def _relations(annotation: object) -> Iterator[tuple[type, tuple[str, ...], tupl
                 yield origin, row.slots, args
 
 
+def _held(annotation: object) -> tuple[str, tuple[object, ...]] | None:
+    """What a container annotation holds, as the plugin's ``held_types``: ``("value",
+    (V,))``, ``("element", (X,))``, or ``("tuple", (X, Y))`` for a fixed tuple."""
+    origin = typing.get_origin(annotation)
+    args = typing.get_args(annotation)
+    if not isinstance(origin, type) or not args:
+        return None
+    if origin is tuple:
+        if len(args) == 2 and args[1] is Ellipsis:
+            return "element", args[:1]
+        return "tuple", args
+    if issubclass(origin, abc.Mapping):
+        return ("value", args[1:]) if len(args) == 2 else None
+    if issubclass(origin, abc.Iterable) and not issubclass(origin, (str, bytes)):
+        return ("element", args) if len(args) == 1 else None
+    return None
+
+
+def _held_relations(annotation: object) -> Iterator[object]:
+    """The annotation's union members and, one level down, its containers' items."""
+    for member in _union_members(annotation):
+        yield member
+        held = _held(member)
+        if held is not None:
+            for item in held[1]:
+                yield from _union_members(item)
+
+
+def _constraints(variable: TypeVar) -> tuple[frozenset[str], ...] | None:
+    """The names each constraint of a constrained variable allows (None if not all
+    literal names; () if unconstrained)."""
+    found = tuple(_literal_names(c) for c in variable.__constraints__)
+    return None if any(names is None for names in found) else found  # type: ignore[return-value]
+
+
 def _name_variables(annotations: Iterable[object]) -> frozenset[TypeVar]:
-    """The type variables in relation slots, unconstrained (constrained ones are mypy's)."""
+    """The type variables in relation slots (constrained ones only to literal names)."""
     found: set[TypeVar] = set()
     for annotation in annotations:
-        for _, _, args in _relations(annotation):
-            found.update(a for a in args if isinstance(a, TypeVar) and not a.__constraints__)
+        for member in _held_relations(annotation):
+            for _, _, args in _relations(member):
+                found.update(
+                    a for a in args if isinstance(a, TypeVar) and _constraints(a) is not None
+                )
     return frozenset(found)
 
 
@@ -116,12 +189,15 @@ def _follows(annotation: object, variables: frozenset[TypeVar]) -> bool:
     if isinstance(annotation, TypeVar):
         return True
     for member in _union_members(annotation):
-        relation = next(_relations(member), None)
-        if relation is None:
-            if _mentions(member, variables):
+        held = _held(member) if next(_relations(member), None) is None else None
+        items = held[1] if held is not None else (member,)
+        for item in (m for i in items for m in _union_members(i)):
+            relation = next(_relations(item), None)
+            if relation is None:
+                if _mentions(item, variables):
+                    return False
+            elif any(not isinstance(a, TypeVar) and _mentions(a, variables) for a in relation[2]):
                 return False
-        elif any(not isinstance(a, TypeVar) and _mentions(a, variables) for a in relation[2]):
-            return False
     return True
 
 
@@ -150,7 +226,14 @@ class _Call:
 
     def observe(self, variable: TypeVar, name: str, ref: rules.CallRef) -> None:
         """The first name binds the variable, the others must equal it (the first in
-        the same slot, if any), as the plugin's ``_Call.observe``."""
+        the same slot, if any), as the plugin's ``_Call.observe``; a constrained
+        variable takes only a name one of its constraints allows."""
+        if variable.__constraints__:
+            allowed = frozenset().union(*(_constraints(variable) or ()))
+            if name not in allowed:
+                self.fail(
+                    ref, ref._replace(role="parameter"), rules.one_of(allowed), rules.quote(name)
+                )
         same_slot = self.slots.setdefault((variable, ref[2]), (name, ref))
         want, source = self.bindings.get(variable, (None, ref))
         if want is None:  # the first name seen (or the first after two bare names)
@@ -178,21 +261,33 @@ class _Call:
         self,
         relations: tuple[_Relation, ...],
         value: object,
-        role: str,
-        name: str | None,
+        ref: rules.CallRef,
         names: tuple[str, ...] | None = None,
-    ) -> None:
-        """Check a relation's names (``names``: a trial's, in place of the value's)."""
+    ) -> bool:
+        """Check a relation's names (``names``: a trial's, in place of the value's);
+        False if the value is none of the relations."""
         for relation in relations:
             if isinstance(value, relation.cls):
                 if names is None:
                     names = value.names  # type: ignore[attr-defined]
                     assert names is not None
-                declared_role = "parameter" if role == "argument" else "return"
+                declared = ref._replace(role="parameter" if ref.role == "argument" else "return")
                 pairs = zip(relation.slots, relation.patterns, names, strict=True)
                 for slot, pattern, given in pairs:
-                    self.slot(pattern, given, (role, name, slot), (declared_role, name, slot))
-                return
+                    self.slot(pattern, given, ref._replace(slot=slot), declared._replace(slot=slot))
+                return True
+        return False
+
+    def value(
+        self, formal: _Formal, value: object, role: str, names: tuple[str, ...] | None = None
+    ) -> None:
+        """Check one value a parameter (or the result) received, or its elements."""
+        ref = rules.CallRef(role, None if role == "result" else formal.name, None)
+        if self.relation(formal.relations, value, ref, names):
+            return
+        for holder in formal.holders:
+            for nth, (relations, element, item) in enumerate(holder.elements(value)):
+                self.relation(relations, item, ref._replace(element=element, nth=nth))
 
 
 @dataclass(frozen=True)
@@ -301,10 +396,11 @@ class _Plan:
             for item in _items(formal, arguments[formal.name]):
                 if formal.variable is not None:
                     if isinstance(item, str):
-                        call.observe(formal.variable, item, ("argument", formal.name, None))
+                        ref = rules.CallRef("argument", formal.name, None)
+                        call.observe(formal.variable, item, ref)
                 else:
                     names = trial.get(formal.name) if trial is not None else None
-                    call.relation(formal.relations, item, "argument", formal.name, names)
+                    call.value(formal, item, "argument", names)
         return call
 
     def check_result(self, call: _Call, result: object) -> None:
@@ -312,9 +408,9 @@ class _Plan:
         assert formal is not None
         if formal.variable is not None:
             if isinstance(result, str):
-                call.observe(formal.variable, result, ("result", None, None))
+                call.observe(formal.variable, result, rules.CallRef("result", None, None))
         else:
-            call.relation(formal.relations, result, "result", None)
+            call.value(formal, result, "result")
 
 
 def _items(formal: _Formal, value: object) -> Iterable[object]:
@@ -329,9 +425,23 @@ def _items(formal: _Formal, value: object) -> Iterable[object]:
 def _fits(formal: _Formal, value: object, env: dict[TypeVar, str]) -> bool:
     if formal.variable is not None:
         if isinstance(value, str):
+            if formal.variable.__constraints__:
+                return False  # the slow path checks the constraints
             return env.setdefault(formal.variable, value) == value
         return True
-    for relation in formal.relations:
+    if not _relation_fits(formal.relations, value, env):
+        return False
+    return all(
+        _relation_fits(relations, item, env)
+        for holder in formal.holders
+        for relations, _, item in holder.elements(value)
+    )
+
+
+def _relation_fits(
+    relations: tuple[_Relation, ...], value: object, env: dict[TypeVar, str]
+) -> bool:
+    for relation in relations:
         if isinstance(value, relation.cls):
             names: tuple[str, ...] = value.names  # type: ignore[attr-defined]
             for pattern, name in zip(relation.patterns, names, strict=True):
@@ -340,7 +450,7 @@ def _fits(formal: _Formal, value: object, env: dict[TypeVar, str]) -> bool:
                 if isinstance(pattern, frozenset):
                     if name not in pattern:
                         return False
-                elif env.setdefault(pattern, name) != name:
+                elif pattern.__constraints__ or env.setdefault(pattern, name) != name:
                     return False
             return True
     return True
@@ -355,13 +465,26 @@ def _formal(
         if annotation in variables:
             return _Formal(name, kind, annotation, ())
         return None
-    relations = tuple(
+    relations = _relations_of(annotation, variables)
+    holders = []
+    for member in _union_members(annotation):
+        held = _held(member) if next(_relations(member), None) is None else None
+        if held is not None:
+            items = tuple(_relations_of(item, variables) for item in held[1])
+            if any(items):
+                holders.append(_Holder(held[0], items))
+    patterns = [p for r in relations for p in r.patterns]
+    patterns += [p for h in holders for rs in h.items for r in rs for p in r.patterns]
+    if not any(p is not None for p in patterns):
+        return None
+    return _Formal(name, kind, None, relations, tuple(holders))
+
+
+def _relations_of(annotation: object, variables: frozenset[TypeVar]) -> tuple[_Relation, ...]:
+    return tuple(
         _Relation(origin, slots, tuple(_pattern(a, variables) for a in args))
         for origin, slots, args in _relations(annotation)
     )
-    if not any(p is not None for r in relations for p in r.patterns):
-        return None
-    return _Formal(name, kind, None, relations)
 
 
 def checked(function: _F) -> _F:

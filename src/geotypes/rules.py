@@ -103,7 +103,11 @@ CODES: Final[tuple[Code, ...]] = (
         "frame differs from the reference orientation frame",
     ),
     Code("geo-kind", "an argument is a relation of the wrong kind (or not a relation)"),
-    Code("geo-name", "a name is not a valid name (an empty string)"),
+    Code(
+        "geo-name",
+        "a name is not a valid name (an empty string, or a bare name no constraint of "
+        "its constrained type variable allows)",
+    ),
     Code(
         "geo-unchecked",
         "a name is not a literal (plain str, Any, a type variable): the constraint is "
@@ -1059,10 +1063,11 @@ UNCHECKED: Final = (
     "{operation}: cannot check statically that the {given} equals the {expected}: "
     "{got} is not a literal name (the runtime checks it)"
 )
-UNCHECKED_ELEMENTS: Final = (
-    "{operation}: cannot check the names in argument {name!r}: {got} is not a list, "
-    "tuple, set or mapping (neither mypy nor the runtime reads its elements)"
+UNCHECKED_ELEMENTS: Final = "{operation}: cannot check the names in argument {name!r}: {why}"
+UNREAD_ELEMENTS: Final = (
+    "{got} is not a list, tuple, set or mapping (neither mypy nor the runtime reads its elements)"
 )
+SPLAT_ELEMENTS: Final = "mypy does not know the elements of a splat (the runtime checks them)"
 
 
 def _role(operation: Operation | None, operand: str) -> str:
@@ -1223,7 +1228,8 @@ def call_family(given: CallRef, expected: CallRef) -> str:
     if "coord_frame" in slots:
         return "geo-coord-frame"
     slot = expected[2] if expected[2] is not None else given[2]
-    assert slot is not None, "an equality of two bare names has no family"
+    if slot is None:  # a bare name no constraint of its type variable allows
+        return "geo-name"
     return _SLOT_FAMILY[slot]
 
 
@@ -1250,9 +1256,11 @@ def format_call_unchecked(function: str, given: CallRef, expected: CallRef, got:
     )
 
 
-def format_elements_unchecked(function: str, name: str | None, got: str) -> str:
-    """The opt-in note that the relations in an argument cannot be read (a generator)."""
-    return UNCHECKED_ELEMENTS.format(operation=function, name=name, got=got)
+def format_elements_unchecked(function: str, name: str | None, got: str | None) -> str:
+    """The opt-in note that the relations in an argument cannot be read: ``got`` names
+    what it is (a generator); None for a display with a splat (``[a, *rest]``)."""
+    why = SPLAT_ELEMENTS if got is None else UNREAD_ELEMENTS.format(got=got)
+    return UNCHECKED_ELEMENTS.format(operation=function, name=name, why=why)
 
 
 def quote(name: str) -> str:
@@ -1271,7 +1279,16 @@ def _table_hash() -> str:
         digest.update(repr(relation).encode())
     for op in _ROWS:
         digest.update(repr(op).encode())
-    for template in (VIOLATION, KIND_ERROR, NAME_ERROR, FORM_ERROR, UNCHECKED, UNCHECKED_ELEMENTS):
+    for template in (
+        VIOLATION,
+        KIND_ERROR,
+        NAME_ERROR,
+        FORM_ERROR,
+        UNCHECKED,
+        UNCHECKED_ELEMENTS,
+        UNREAD_ELEMENTS,
+        SPLAT_ELEMENTS,
+    ):
         digest.update(template.encode())
     return digest.hexdigest()[:16]
 

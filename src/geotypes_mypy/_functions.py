@@ -348,11 +348,16 @@ def _formal(
         items = [_relations_of(t, variables) for t in types]
         if any(i is None for i in items):
             return False
-        if any(items):
+        if any(_checks(related, variables) for i in items for related in i or ()):
             holders.append(Holder(kind, tuple(i or () for i in items)))
     if not relations and not holders:
         return None
     return Formal(index, name, relations=tuple(relations), holders=tuple(holders))
+
+
+def _checks(related: tuple[str, Instance], variables: dict[TypeVarId, TypeVarType]) -> bool:
+    """Some slot of the relation states a name: a literal, or a name variable."""
+    return any(names_of(arg).known or _uses(arg, variables) for arg in related[1].args)
 
 
 def plan_of(label: str, signature: CallableType) -> Plan | None:
@@ -469,12 +474,10 @@ class _Call:
         choices = frozenset().union(*allowed)
         self.broken += 1
         declared = ref._replace(role="parameter")
-        if ref.slot is None:
-            declared = CallRef("parameter", ref.name, None)
         message = format_call_violation(
             self.plan.label, ref, declared, one_of(choices), given.shown()
         )
-        self.fail(message, at, call_family(ref, declared) if ref.slot else "geo-point")
+        self.fail(message, at, call_family(ref, declared))
         return False
 
     def declared(self, given: Names, ref: CallRef, declared: Type, at: Context) -> None:
@@ -499,7 +502,8 @@ class _Call:
             if elements is None:
                 continue
             if isinstance(elements, str):
-                self.unchecked(format_elements_unchecked(self.plan.label, name, elements), at)
+                what = None if elements is _SPLAT else elements
+                self.unchecked(format_elements_unchecked(self.plan.label, name, what), at)
                 return
             for nth, (relations, element, typ, where) in enumerate(elements):
                 ref = CallRef("argument", name, None, element, nth)
@@ -538,6 +542,9 @@ UNION_NOTE = (
     "{members})) or a generic function"
 )
 
+#: What ``_elements`` says of a display with a splat (``[a, *rest]``).
+_SPLAT = "*"
+
 #: One element a holder's argument gives: the relations allowed there, the element
 #: (``"element"``, ``"value"`` or a position), its type and where to report it.
 Element = tuple[Relations, str | int, Type, Context]
@@ -547,8 +554,9 @@ def _elements(
     holder: Holder, actual: Type, expr: Expression, ctx: FunctionContext | MethodContext
 ) -> list[Element] | str | None:
     """The elements of an argument as the holder reads them: from a display, a tuple
-    or a collection's element type; a string (what the argument is) if they cannot be
-    read (a generator, an iterable alone); None if the argument is not of this kind."""
+    or a collection's element type; a string (what the argument is, or ``_SPLAT``) if
+    they cannot be read (a generator, an iterable alone); None if the argument is not
+    of this kind."""
     proper = get_proper_type(actual)
     if isinstance(proper, AnyType):
         return None
@@ -567,7 +575,7 @@ def _elements(
         for item in display:
             typ = _type_of(item, ctx)
             if item is None or typ is None:
-                return "a display with a splat"
+                return _SPLAT
             found.append((relations, element, typ, item))
         return found
     if isinstance(proper, TupleType) and holder.kind == "element":
