@@ -7,6 +7,8 @@ annotation, variadic parameters, when the annotations are read, and bad input.
 
 from __future__ import annotations
 
+from collections import deque
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Literal, TypeVar
 
 import pytest
@@ -15,7 +17,7 @@ import geotypes
 from geotypes import PositionCoord, SemanticError
 
 C = TypeVar("C", bound=str)
-V = TypeVar("V", Literal["left"], Literal["right"])  # constrained: mypy's, not checked here
+V = TypeVar("V", Literal["left"], Literal["right"])
 Base = Literal["base"]
 
 
@@ -86,12 +88,92 @@ def test_keyword_arguments_and_defaults() -> None:
         pair(b=position("x", "g"), a=position("e", "f"))
 
 
-def test_names_typed_str_and_constrained_type_variables_are_not_checked() -> None:
+def test_a_constrained_type_variable_takes_one_constraint() -> None:
     @geotypes.checked
     def side(p: PositionCoord[V, V, str, str, str], q: PositionCoord[V, V, str, str, str]) -> None:
         pass
 
-    side(position("left", "x"), position("right", "y"))  # mypy reports it, not the runtime
+    side(position("left", "x"), position("left", "y"))  # names typed str: not checked
+    with pytest.raises(SemanticError) as caught:
+        side(position("left", "x"), position("right", "y"))
+    assert str(caught.value) == (
+        "side: the point of argument 'q' must equal the point of argument 'p' "
+        '(expected "left", given "right")'
+    )
+    with pytest.raises(SemanticError) as caught:
+        side(position("up", "x"), position("up", "y"))
+    assert str(caught.value) == (
+        "side: the point of argument 'p' must equal the point of parameter 'p' "
+        '(expected one of "left", "right", given "up")'
+    )
+
+
+def test_a_bare_constrained_name_has_the_name_code() -> None:
+    @geotypes.checked
+    def mount(p: PositionCoord[V, V, str, str, str], side: V) -> None:
+        pass
+
+    mount(position("right", "x"), "right")
+    with pytest.raises(SemanticError) as caught:
+        mount(position("right", "x"), "up")
+    assert caught.value.code == "geo-name"
+    assert str(caught.value) == (
+        "mount: the argument 'side' must equal the parameter 'side' "
+        '(expected one of "left", "right", given "up")'
+    )
+
+
+def test_elements_of_collections_are_checked_in_order() -> None:
+    @geotypes.checked
+    def same(
+        xs: Sequence[PositionCoord[C, C, str, str, str]], y: PositionCoord[C, C, str, str, str]
+    ) -> None:
+        pass
+
+    same((position("e", "f"), position("e", "g")), position("e", "h"))
+    same([], position("anything", "h"))  # nothing to compare with
+    with pytest.raises(SemanticError) as caught:
+        same(deque([position("e", "f"), position("x", "g")]), position("e", "h"))
+    assert str(caught.value) == (
+        "same: the point of an element of argument 'xs' must equal the point of another "
+        'element of argument \'xs\' (expected "e", given "x")'
+    )
+
+
+def test_mapping_values_and_tuple_positions() -> None:
+    @geotypes.checked
+    def values(xs: Mapping[str, PositionCoord[C, C, Base, Base, str]]) -> C:
+        return next(iter(xs.values())).point
+
+    assert values({"a": position("e", "base")}) == "e"
+    with pytest.raises(SemanticError, match="of a value of argument 'xs' must equal"):
+        values({"a": position("e", "f")})
+
+    @geotypes.checked
+    def pair(
+        xs: tuple[PositionCoord[C, C, str, str, str], PositionCoord[str, str, C, C, str]],
+    ) -> None:
+        pass
+
+    pair((position("e", "f"), position("g", "e")))
+    with pytest.raises(SemanticError) as caught:
+        pair((position("e", "f"), position("g", "h")))
+    assert str(caught.value) == (
+        "pair: the reference point of element 1 of argument 'xs' must equal the point of "
+        'element 0 of argument \'xs\' (expected "e", given "h")'
+    )
+    pair((position("e", "f"),))  # type: ignore[arg-type]  # another length: not this shape
+
+
+def test_an_iterator_is_never_consumed() -> None:
+    @geotypes.checked
+    def count(xs: Iterable[PositionCoord[C, C, Base, Base, str]]) -> int:
+        return sum(1 for _ in xs)
+
+    assert count(iter([position("e", "f"), position("g", "h")])) == 2
+    assert count(p for p in [position("e", "f")]) == 1
+    with pytest.raises(SemanticError, match="reference point of an element of argument 'xs'"):
+        count([position("e", "f")])
 
 
 def test_a_wrong_kind_is_left_to_the_function() -> None:

@@ -478,6 +478,8 @@ class _Call:
             self.plan.label, ref, declared, one_of(choices), given.shown()
         )
         self.fail(message, at, call_family(ref, declared))
+        if len(given.values) > 1 and given.values <= choices and not self.quiet:
+            _note(self.ctx, CONSTRAINED_NOTE.format(names=given.shown(), name=variable.name), at)
         return False
 
     def declared(self, given: Names, ref: CallRef, declared: Type, at: Context) -> None:
@@ -540,6 +542,12 @@ UNION_NOTE = (
     "hint: {names} is a union, so the two slots may hold different members; to say "
     'they hold the same one, use a constrained type variable (Name = TypeVar("Name", '
     "{members})) or a generic function"
+)
+
+#: A union given where a constrained variable takes one constraint at a time.
+CONSTRAINED_NOTE = (
+    "hint: {names} is a union, and {name} takes one of its constraints at a time; make "
+    "the caller generic over {name} too, or narrow the name first (if name == ...)"
 )
 
 #: What ``_elements`` says of a display with a splat (``[a, *rest]``).
