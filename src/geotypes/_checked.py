@@ -24,6 +24,7 @@ so a call costs a look-up per relation slot on top of the call.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import inspect
 import sys
@@ -31,7 +32,7 @@ import types
 import typing
 from collections import abc
 from collections.abc import Callable, Iterable, Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, TypeVar, Union, cast
 
 from geotypes import _hints, rules
@@ -210,12 +211,18 @@ def label_of(function: Callable[..., Any]) -> str:
 class _Call:
     """The names of one call: the type variables bound so far, and where from."""
 
-    __slots__ = ("bindings", "label", "slots")
+    __slots__ = ("bindings", "fixed", "label", "slots")
 
-    def __init__(self, label: str) -> None:
+    def __init__(self, label: str, fixed: dict[TypeVar, str] | None = None) -> None:
         self.label = label
+        #: the class's type variables the instance bound (a literal of the signature)
+        self.fixed = fixed or {}
         self.bindings: dict[TypeVar, tuple[str | None, rules.CallRef]] = {}
         self.slots: dict[tuple[TypeVar, str | None], tuple[str, rules.CallRef]] = {}
+
+    def bound(self) -> dict[TypeVar, str]:
+        """The names the call bound its type variables to."""
+        return {v: name for v, (name, _) in self.bindings.items() if name is not None}
 
     def fail(self, given: rules.CallRef, expected: rules.CallRef, want: str, got: str) -> None:
         raise SemanticError(
@@ -251,7 +258,10 @@ class _Call:
     def slot(
         self, pattern: _Pattern, name: str, ref: rules.CallRef, declared: rules.CallRef
     ) -> None:
-        if isinstance(pattern, TypeVar):
+        if isinstance(pattern, TypeVar) and pattern in self.fixed:
+            if name != self.fixed[pattern]:
+                self.fail(ref, declared, rules.quote(self.fixed[pattern]), rules.quote(name))
+        elif isinstance(pattern, TypeVar):
             self.observe(pattern, name, ref)
         elif pattern is not None and name not in pattern:
             shown = " | ".join(rules.quote(n) for n in sorted(pattern))
@@ -300,6 +310,13 @@ class _Plan:
     result: _Formal | None
     #: the leading positional parameters, to bind a positional call without ``inspect``
     positional: tuple[str, ...] = ()
+    #: the name variables, and the class a method is defined in (its ``__qualname__``)
+    variables: frozenset[TypeVar] = frozenset()
+    owner: str | None = None
+    #: per class of ``self``: the owner's name variables, and those its bases fix
+    classes: dict[type, tuple[frozenset[TypeVar], dict[TypeVar, str]]] = field(
+        default_factory=dict, compare=False
+    )
 
     @classmethod
     def of(cls, function: Callable[..., Any]) -> _Plan:
@@ -327,7 +344,46 @@ class _Plan:
             if parameter.kind not in (parameter.POSITIONAL_ONLY, parameter.POSITIONAL_OR_KEYWORD):
                 break
             positional.append(parameter.name)
-        return cls(label, signature, tuple(formals), result, tuple(positional))
+        owner, dot, _ = getattr(function, "__qualname__", "").rpartition(".")
+        method = dot and not owner.endswith("<locals>") and bool(positional)
+        return cls(
+            label,
+            signature,
+            tuple(formals),
+            result,
+            tuple(positional),
+            variables,
+            owner if method else None,
+        )
+
+    def class_names(self, instance: object) -> tuple[frozenset[TypeVar], dict[TypeVar, str]]:
+        """A method's class-level name variables, and the names the instance binds them
+        to (at its first checked call, usually ``__init__``, or by a base like
+        ``Arm[Literal["base"]]``), as mypy types the instance."""
+        cls = type(instance)
+        known = self.classes.get(cls)
+        if known is None:
+            known = self.classes[cls] = _class_variables(cls, self.owner, self.variables)
+        variables, fixed = known
+        if not variables:
+            return variables, fixed
+        stored = getattr(instance, "__dict__", {}).get(_NAMES)
+        if stored:
+            fixed = {**fixed, **{v: n for v, n in stored.items() if v in variables}}
+        return variables, fixed
+
+    def remember(
+        self,
+        instance: object,
+        variables: frozenset[TypeVar],
+        fixed: dict[TypeVar, str],
+        bound: dict[TypeVar, str],
+    ) -> None:
+        """Store on the instance the names this call bound its class's variables to."""
+        new = {v: bound[v] for v in variables if v not in fixed and v in bound}
+        if new:
+            with contextlib.suppress(TypeError):  # no __dict__ (slots): not remembered
+                vars(instance).setdefault(_NAMES, {}).update(new)
 
     def bind(self, args: tuple[object, ...], kwargs: dict[str, object]) -> dict[str, object] | None:
         """The arguments by parameter name, or None if Python will reject the call."""
@@ -338,12 +394,14 @@ class _Plan:
         except TypeError:
             return None  # the call itself raises Python's own TypeError
 
-    def fits(self, arguments: dict[str, object]) -> dict[TypeVar, str] | None:
+    def fits(
+        self, arguments: dict[str, object], fixed: dict[TypeVar, str]
+    ) -> dict[TypeVar, str] | None:
         """The fast path: every literal allowed and every variable's names all equal (then
         no equality is broken); the names bound, or None to take the slow path."""
-        env: dict[TypeVar, str] = {}
+        env: dict[TypeVar, str] = dict(fixed)
         for formal in self.formals:
-            if formal.name not in arguments:
+            if formal.name not in arguments or formal.variable in fixed:
                 continue
             for item in _items(formal, arguments[formal.name]):
                 if not _fits(formal, item, env):
@@ -354,17 +412,19 @@ class _Plan:
         assert self.result is not None
         return _fits(self.result, result, env)
 
-    def check_arguments(self, arguments: dict[str, object]) -> _Call:
+    def check_arguments(self, arguments: dict[str, object], fixed: dict[TypeVar, str]) -> _Call:
         """The slow path: check in order, raise the first broken equality, with hints."""
         try:
-            return self._check(arguments)
+            return self._check(arguments, fixed)
         except SemanticError as error:
             if sys.version_info >= (3, 11):  # the plugin's hints, as notes
-                for name in self._inverses_that_fit(arguments):
+                for name in self._inverses_that_fit(arguments, fixed):
                     error.add_note(_hints.inverse_hint(self.label, f"the argument {name!r}"))
             raise
 
-    def _inverses_that_fit(self, arguments: dict[str, object]) -> Iterator[str]:
+    def _inverses_that_fit(
+        self, arguments: dict[str, object], fixed: dict[TypeVar, str]
+    ) -> Iterator[str]:
         """The relation arguments whose inverse would make the call fit."""
         for formal in self.formals:
             if formal.variable is not None or formal.name not in arguments:
@@ -380,19 +440,22 @@ class _Plan:
             if inverted is None:
                 continue
             try:
-                self._check(arguments, {formal.name: inverted})
+                self._check(arguments, fixed, {formal.name: inverted})
             except SemanticError:
                 continue
             yield formal.name
 
     def _check(
-        self, arguments: dict[str, object], trial: dict[str, tuple[str, ...]] | None = None
+        self,
+        arguments: dict[str, object],
+        fixed: dict[TypeVar, str],
+        trial: dict[str, tuple[str, ...]] | None = None,
     ) -> _Call:
         """Check the bound arguments (``trial``: names in place of an argument's)."""
-        call = _Call(self.label)
+        call = _Call(self.label, fixed)
         for formal in self.formals:
-            if formal.name not in arguments:
-                continue  # a default
+            if formal.name not in arguments or formal.variable in fixed:
+                continue  # a default; a bare name the instance fixed (mypy's [arg-type])
             for item in _items(formal, arguments[formal.name]):
                 if formal.variable is not None:
                     if isinstance(item, str):
@@ -407,7 +470,7 @@ class _Plan:
         formal = self.result
         assert formal is not None
         if formal.variable is not None:
-            if isinstance(result, str):
+            if isinstance(result, str) and formal.variable not in call.fixed:
                 call.observe(formal.variable, result, rules.CallRef("result", None, None))
         else:
             call.value(formal, result, "result")
@@ -487,6 +550,32 @@ def _relations_of(annotation: object, variables: frozenset[TypeVar]) -> tuple[_R
     )
 
 
+#: Where an instance keeps the names its class's type variables were bound to.
+_NAMES = "__geotypes_names__"
+_NO_CLASS: tuple[frozenset[TypeVar], dict[TypeVar, str]] = (frozenset(), {})
+
+
+def _class_variables(
+    cls: type, owner: str | None, variables: frozenset[TypeVar]
+) -> tuple[frozenset[TypeVar], dict[TypeVar, str]]:
+    """The name variables of the class that defines a method (``owner``, found in the
+    instance's MRO), and those fixed by a base of the instance's class
+    (``class LeftArm(Arm[Literal["left"]])``)."""
+    defining = next((k for k in cls.__mro__ if k.__qualname__ == owner), None)
+    parameters = tuple(getattr(defining, "__parameters__", ()))
+    names = frozenset(parameters) & variables
+    fixed: dict[TypeVar, str] = {}
+    if names:
+        for klass in cls.__mro__:
+            for base in getattr(klass, "__orig_bases__", ()):
+                if typing.get_origin(base) is defining:
+                    for variable, arg in zip(parameters, typing.get_args(base), strict=False):
+                        literal = _literal_names(arg)
+                        if variable in names and literal is not None and len(literal) == 1:
+                            fixed.setdefault(variable, next(iter(literal)))
+    return names, fixed
+
+
 def checked(function: _F) -> _F:
     """Check every call of ``function`` against its relation annotations, at run time.
 
@@ -508,13 +597,17 @@ def checked(function: _F) -> _F:
         arguments = plan.bind(args, kwargs)
         if arguments is None:
             return function(*args, **kwargs)  # Python's own TypeError
-        env = plan.fits(arguments)
-        slow = plan.check_arguments(arguments) if env is None else None
+        variables, fixed = plan.class_names(args[0]) if plan.owner and args else _NO_CLASS
+        env = plan.fits(arguments, fixed)
+        slow = plan.check_arguments(arguments, fixed) if env is None else None
+        if variables:
+            bound = env if slow is None else slow.bound()
+            plan.remember(args[0], variables, fixed, bound or {})
         result = function(*args, **kwargs)
         if plan.result is not None:
             if env is not None and plan.result_fits(env, result):
                 return result
-            plan.check_result(slow or plan.check_arguments(arguments), result)
+            plan.check_result(slow or plan.check_arguments(arguments, fixed), result)
         return result
 
     return cast(_F, call)

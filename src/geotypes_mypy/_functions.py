@@ -753,8 +753,7 @@ class UserFunctions:
         ):
             self.decisions[fullname] = (_NEVER, None)
             return None
-        node = self.plugin.lookup_fully_qualified(fullname)
-        symbol = node.node if node is not None else None
+        symbol = self._lookup(fullname)
         signature = declared_signature(symbol)
         if cached is not None and cached[0] is signature:
             return cached[1]
@@ -763,6 +762,19 @@ class UserFunctions:
             label = label_of(symbol, fullname)
         self.decisions[fullname] = (signature, label)
         return label
+
+    def _lookup(self, fullname: str) -> SymbolNode | None:
+        """The function, method or class a call names; a method inherited by a
+        subclass is found in the subclass's MRO (``TableArm.reach`` is ``Arm.reach``)."""
+        node = self.plugin.lookup_fully_qualified(fullname)
+        if node is not None:
+            return node.node
+        owner, _, method = fullname.rpartition(".")
+        cls = self.plugin.lookup_fully_qualified(owner) if owner else None
+        if cls is not None and isinstance(cls.node, TypeInfo):
+            inherited = cls.node.get(method)
+            return inherited.node if inherited is not None else None
+        return None
 
     def signature_hook(
         self, fullname: str

@@ -159,7 +159,7 @@ def broken_constructor() -> None:
     Mounted(PoseCoord("b", "b", "b", "w", "w", "w", "w", IDENTITY))
 
 
-def static_method_of_generic_class() -> None:
+def broken_method_of_generic_class() -> None:
     mounted = Mounted(PoseCoord("b", "b", "b", "world", "world", "world", "world", IDENTITY))
     # E[geo-point]: Mounted.tool: the reference point of argument 'flange' must equal the reference point of parameter 'flange' (expected "b", given "x")
     # E[geo-orientation-frame]: Mounted.tool: the reference orientation frame of argument 'flange' must equal the reference orientation frame of parameter 'flange' (expected "b", given "x")
