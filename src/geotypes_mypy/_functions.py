@@ -67,6 +67,7 @@ from mypy.types import (
     CallableType,
     Instance,
     LiteralType,
+    Overloaded,
     TupleType,
     Type,
     TypeOfAny,
@@ -180,16 +181,17 @@ def _initializer(info: TypeInfo) -> FuncDef | Decorator | None:
     return method if isinstance(method, (FuncDef, Decorator)) else None
 
 
-def declared_signature(node: SymbolNode | None) -> CallableType | None:
-    """The declared signature of a function, method, decorated function or class."""
+def declared_signature(node: SymbolNode | None) -> CallableType | Overloaded | None:
+    """The declared signature of a function, method, decorated function or class (the
+    items of an overloaded one)."""
     if isinstance(node, TypeInfo):
         node = _initializer(node)
     if isinstance(node, Decorator):
         node = node.func
     if isinstance(node, FuncDef) and isinstance(node.type, CallableType):
         return node.type
-    if isinstance(node, OverloadedFuncDef):
-        return None
+    if isinstance(node, OverloadedFuncDef) and isinstance(node.type, Overloaded):
+        return node.type
     return None
 
 
@@ -200,7 +202,7 @@ def label_of(node: SymbolNode | None, fullname: str) -> str:
         node = _initializer(node)
     if isinstance(node, Decorator):
         node = node.func
-    if isinstance(node, FuncDef) and node.info is not FUNC_NO_INFO:
+    if isinstance(node, (FuncDef, OverloadedFuncDef)) and node.info is not FUNC_NO_INFO:
         info = node.info
         return f"{info.fullname[len(info.module_name) + 1 :]}.{node.name}"
     return fullname.rpartition(".")[2]
@@ -402,6 +404,8 @@ class _Call:
     #: a trial (for a hint): count what is broken, report nothing
     quiet: bool = False
     broken: int = 0
+    #: equalities left to run time (a name not known statically)
+    unknown: int = 0
 
     def fail(self, message: str, context: Context, code: str) -> None:
         if message not in self.reported:
@@ -421,6 +425,7 @@ class _Call:
             self.fail(message, at, call_family(given_ref, expected_ref))
             self.union_note(given, expected, at)
         elif not (is_name(given) and is_name(expected)):
+            self.unknown += 1
             unknown = given if not is_name(given) else expected
             self.unchecked(
                 format_call_unchecked(label, given_ref, expected_ref, unknown.shown()), at
@@ -678,6 +683,33 @@ def _inverses(
         yield formal, ctx.args[formal.index][0], mapped.copy_modified(args=args)
 
 
+def overloaded_call(plans: list[Plan], ctx: FunctionContext | MethodContext) -> Type:
+    """A call of an overloaded function whose items of this shape are ``plans``: the
+    first item the names fit gives the result; if none fits, the first is reported
+    (as mypy reports the first plausible item when none matches).
+
+    mypy tries the items one by one and takes the first that reports no error; each
+    is loosened, so this hook, called for each, decides for all alike.
+    """
+    fits = [(plan, call) for plan in plans if not (call := _quiet(plan, ctx)).broken]
+    if fits:
+        plan, call = fits[0]
+        if call.unknown and len(fits) > 1:
+            # names unknown statically choose no item: Any, as mypy says of an Any argument
+            return AnyType(TypeOfAny.special_form)
+        env: dict[TypeVarId, Type] = {
+            v.id: AnyType(TypeOfAny.special_form) for v in plan.signature.variables
+        }
+        for variable, bound in call.bindings.items():
+            env[variable] = bound.names.type
+        return expand_type(plan.signature.ret_type, env)
+    return checked_call(plans[0], ctx)
+
+
+def _quiet(plan: Plan, ctx: FunctionContext | MethodContext) -> _Call:
+    return _check(_Call(plan, ctx, quiet=True), ctx)
+
+
 def _note(ctx: FunctionContext | MethodContext, message: str, context: Context) -> None:
     """A note beside an error; the checker has ``note`` though its interface does not."""
     if isinstance(ctx.api, TypeChecker):
@@ -727,7 +759,9 @@ class UserFunctions:
         self.revalidate = bool(options.fine_grained_incremental)
         self.guard = guard
         self.decisions: dict[str, tuple[object, str | None]] = {}
-        self.plans: dict[int, tuple[Context, Plan]] = {}
+        #: per call: the plan of each signature mypy checks it against (an overload's
+        #: items), by the item's definition
+        self.plans: dict[int, tuple[Context, list[tuple[object, Plan | None]]]] = {}
         # the hooks depend on the label only (the plan is made at each call)
         self.signature_hooks: dict[
             str, Callable[[FunctionSigContext | MethodSigContext], CallableType]
@@ -758,7 +792,8 @@ class UserFunctions:
         if cached is not None and cached[0] is signature:
             return cached[1]
         label = None
-        if signature is not None and mentions_relations(signature):
+        items = signature.items if isinstance(signature, Overloaded) else [signature]
+        if any(item is not None and mentions_relations(item) for item in items):
             label = label_of(symbol, fullname)
         self.decisions[fullname] = (signature, label)
         return label
@@ -794,19 +829,36 @@ class UserFunctions:
         def loosen(ctx: FunctionSigContext | MethodSigContext) -> CallableType:
             signature = ctx.default_signature
             plan = plan_of(label, signature)
-            if plan is None:
-                self.plans.pop(id(ctx.context), None)
-                return signature
             if len(self.plans) > 100_000:  # the daemon's long life: forget old calls
                 self.plans.clear()
-            self.plans[id(ctx.context)] = (ctx.context, plan)
-            return plan.loosened()
+            # an overload's items come one by one; the same item again starts anew
+            entry = self.plans.get(id(ctx.context))
+            definition = signature.definition
+            if (
+                entry is None
+                or entry[0] is not ctx.context
+                or definition is None
+                or any(seen is definition for seen, _ in entry[1])
+            ):
+                entry = self.plans[id(ctx.context)] = (ctx.context, [])
+            entry[1].append((definition, plan))
+            return signature if plan is None else plan.loosened()
 
         return self.guard(loosen, _default_signature, label)
 
-    def _plan(self, ctx: FunctionContext | MethodContext) -> Plan | None:
+    def _plans(self, ctx: FunctionContext | MethodContext) -> list[Plan]:
+        """The plans of the call whose parameters are the callee's mypy checks now."""
         entry = self.plans.get(id(ctx.context))
-        return entry[1] if entry is not None and entry[0] is ctx.context else None
+        if entry is None or entry[0] is not ctx.context:
+            return []
+        names = list(ctx.callee_arg_names)
+        return [
+            plan
+            for _, plan in entry[1]
+            if plan is not None
+            and list(plan.signature.arg_names) == names
+            and len(plan.signature.arg_types) == len(ctx.arg_types)
+        ]
 
     def result_hook(
         self, fullname: str
@@ -822,12 +874,14 @@ class UserFunctions:
     def _result_hook(self, label: str) -> Callable[[FunctionContext | MethodContext], Type]:
 
         def check(ctx: FunctionContext | MethodContext) -> Type:
-            plan = self._plan(ctx)
-            return ctx.default_return_type if plan is None else checked_call(plan, ctx)
+            plans = self._plans(ctx)
+            if len(plans) > 1:
+                return overloaded_call(plans, ctx)
+            return checked_call(plans[0], ctx) if plans else ctx.default_return_type
 
         def fallback(ctx: FunctionContext | MethodContext) -> Type:
-            plan = self._plan(ctx)
-            return ctx.default_return_type if plan is None else unbound_result(plan, ctx)
+            plans = self._plans(ctx)
+            return unbound_result(plans[0], ctx) if plans else ctx.default_return_type
 
         return self.guard(check, fallback, label)
 

@@ -70,6 +70,11 @@ def _is_checked(decorator: ast.expr) -> bool:
     return name == "checked"
 
 
+def _is_overload(decorator: ast.expr) -> bool:
+    name = decorator.attr if isinstance(decorator, ast.Attribute) else getattr(decorator, "id", "")
+    return name == "overload"
+
+
 def _uses_checked(path: Path) -> bool:
     tree = ast.parse(path.read_text())
     return any(
@@ -95,6 +100,7 @@ def test_user_functions_are_checked_at_run_time(path: Path) -> None:
         if isinstance(node, ast.FunctionDef)
         and not node.name.startswith(_VERDICT_PREFIXES)
         and not node.name.startswith("_")
+        and not any(_is_overload(d) for d in node.decorator_list)  # the implementation is
     ]
     decorated = [f for f in functions if any(_is_checked(d) for d in f.decorator_list)]
     unchecked = [f.name for f in functions if f not in decorated]
