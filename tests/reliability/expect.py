@@ -115,7 +115,9 @@ def slot_category(kind: str, slot_index: int) -> str:
     return CATEGORY[oracle.SLOTS[kind][slot_index]]
 
 
-def helper_violations(row: oracle.Row, names: dict[str, Names], function: str) -> list[Message]:
+def helper_violations(
+    row: oracle.Row, names: dict[str, Names], function: str, nested: bool = False
+) -> list[Message]:
     """A call of a user's helper generic over names, one type variable per letter of the
     row (``def helper(subject: PositionCoord[E, C, F, D, R], other: ...)``).
 
@@ -123,7 +125,15 @@ def helper_violations(row: oracle.Row, names: dict[str, Names], function: str) -
     names of each call. The first name a letter meets binds it; every later slot
     holding the letter must hold that name: the first one met in the same slot, if
     any, else the first one. Parameters in order (``subject`` first), slots in order.
+    ``nested``: each relation parameter is a list holding the operand, which messages
+    name "an element of argument 'p'" ("the same element" of the one compared with).
     """
+
+    def where(param: str, other: str | None = None) -> str:
+        if not nested:
+            return f"argument {param!r}"
+        return f"{'the same' if other == param else 'an'} element of argument {param!r}"
+
     operands = (["self"] if row.subject is not None else []) + [n for n, _ in row.args]
     patterns = dict(row.args)
     if row.subject is not None:
@@ -146,8 +156,8 @@ def helper_violations(row: oracle.Row, names: dict[str, Names], function: str) -
             if name == want:
                 continue
             text = (
-                f"{function}: the {oracle.WORDS[slot]} of argument {param!r} must equal the "
-                f"{oracle.WORDS[ref_slot]} of argument {ref_param!r} "
+                f"{function}: the {oracle.WORDS[slot]} of {where(param)} must equal the "
+                f"{oracle.WORDS[ref_slot]} of {where(ref_param, param)} "
                 f'(expected "{want}", given "{name}")'
             )
             message = Message(oracle.code_of(slot, ref_slot), text)

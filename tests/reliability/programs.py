@@ -324,10 +324,12 @@ class LiteralProgram(Builder):
             # widens a literal name argument to str (an unknown name, not a wrong one)
             shape = "method"
         if shape == "helper":
-            function = self.helper(row)
-            line.static = expect.helper_violations(row, names, function)
-            line.notes = expect.helper_hints(row, names, function)
+            nested = self.c.chance(35)  # its relations held in one-element lists
+            function = self.helper(row, nested)
+            line.static = expect.helper_violations(row, names, function, nested)
+            line.notes = [] if nested else expect.helper_hints(row, names, function)
             line.runtime = frozenset(line.static)
+            shape = "nested" if nested else shape
         elif mode == "kind":
             victim = self.c.choice(operands[1:] if row.name in oracle.OPERATORS else operands)
             if victim == "self":  # a wrong subject can only be passed through the class
@@ -356,15 +358,20 @@ class LiteralProgram(Builder):
         shape: str,
     ) -> None:
         arg_names = [n for n, _ in row.args] + [n for n, _ in row.names]
+        if shape == "nested":  # a helper whose relation parameters are lists of them
+            refs = {
+                n: f"[{r}]" if n in dict(row.args) or n == "self" else r for n, r in refs.items()
+            }
         positional = [refs[n] for n in arg_names] + ["0.5" for _ in row.extra]
         keywords = [f"{n}={refs[n]}" for n in arg_names] + [f"{x}=0.5" for x in row.extra]
         args = (
             keywords
-            if shape == "keyword" or (shape in ("function", "helper") and self.c.chance(30))
+            if shape == "keyword"
+            or (shape in ("function", "helper", "nested") and self.c.chance(30))
             else positional
         )
-        if shape == "helper":
-            callee = helper_name(row)
+        if shape in ("helper", "nested"):
+            callee = helper_name(row, shape == "nested")
             if row.subject is not None:
                 subject = refs["self"]
                 args = [f"subject={subject}", *args] if args is keywords else [subject, *args]
@@ -387,7 +394,7 @@ class LiteralProgram(Builder):
             code = "call-overload" if row.forms else "arg-type"
             line.static, line.notes = ([Message(code, "")] if line.static else []), []
         call = f"{callee}({', '.join(args)})"
-        if row.name in oracle.OPERATORS and shape != "helper":
+        if row.name in oracle.OPERATORS and shape not in ("helper", "nested"):
             (arg,) = positional
             symbol = oracle.OPERATORS[row.name]
             left, right = (arg, refs["self"]) if row.name == "__rmul__" else (refs["self"], arg)
@@ -430,9 +437,10 @@ class LiteralProgram(Builder):
                     reveal=f'Revealed type is "{expect.revealed(kind, result)}"'
                 )
 
-    def helper(self, row: oracle.Row) -> str:
-        """Define (once) a user's helper generic over names that performs ``row``."""
-        function = helper_name(row)
+    def helper(self, row: oracle.Row, nested: bool = False) -> str:
+        """Define (once) a user's helper generic over names that performs ``row``
+        (``nested``: each relation parameter a list of them, the first one used)."""
+        function = helper_name(row, nested)
         if function in self.helpers:
             return function
         self.helpers.add(function)
@@ -449,15 +457,20 @@ class LiteralProgram(Builder):
             return f"{pattern.kind}[{', '.join(f'N_{lt}' for lt in pattern.letters)}]"
 
         params = [f"{name}: {typed(p)}" for name, p in patterns]
+        if nested:
+            params = [f"{name}: list[{typed(p)}]" for name, p in patterns]
         params += [f"{name}: N_{letter}" for name, letter in row.names]  # bare names
         params += [f"{extra}: float" for extra in row.extra]
         returned = typed(row.result) if row.result is not None else "float"
-        passed = [name for name, _ in row.args] + [n for n, _ in row.names] + list(row.extra)
-        callee = f"{row.owner}.{row.name}" if row.subject is None else f"subject.{row.name}"
+        held = "[0]" if nested else ""
+        passed = [name + held for name, _ in row.args] + [n for n, _ in row.names]
+        passed += list(row.extra)
+        subject = f"subject{held}"
+        callee = f"{row.owner}.{row.name}" if row.subject is None else f"{subject}.{row.name}"
         body = f"{callee}({', '.join(passed)})"
         if row.name in oracle.OPERATORS:
             (arg,) = passed
-            left, right = (arg, "subject") if row.name == "__rmul__" else ("subject", arg)
+            left, right = (arg, subject) if row.name == "__rmul__" else (subject, arg)
             body = f"{left} {oracle.OPERATORS[row.name]} {right}"
         self.emit("")
         self.emit("")
@@ -507,8 +520,8 @@ class LiteralProgram(Builder):
         return Program(self.name, source, lines, self.results, self.operations, literal=True)
 
 
-def helper_name(row: oracle.Row) -> str:
-    return f"helper_{row.owner}_{row.name}"
+def helper_name(row: oracle.Row, nested: bool = False) -> str:
+    return f"helper_{'nested_' if nested else ''}{row.owner}_{row.name}"
 
 
 def literal_program(name: str, chooser: Chooser, steps: int = 12) -> Program:
