@@ -11,7 +11,7 @@ import traceback
 from collections.abc import Callable
 from typing import Any, TypeVar
 
-from mypy.nodes import TypeInfo
+from mypy.nodes import TypeInfo, Var
 from mypy.options import Options
 from mypy.plugin import (
     AnalyzeTypeContext,
@@ -50,6 +50,7 @@ from geotypes_mypy._operations import (
     super_call,
 )
 from geotypes_mypy._partial import PARTIAL, partial_hook
+from geotypes_mypy._stored import is_super_call, stored_operation
 from geotypes_mypy._variance import covariant_names
 
 __version__ = "0.1.0"
@@ -203,18 +204,42 @@ class GeotypesPlugin(Plugin):
         return OPERATIONS.get((relation, method)) if relation in RELATIONS else None
 
     def get_function_hook(self, fullname: str) -> Callable[[FunctionContext], Type] | None:
-        if " of " in fullname:
+        if " of " in fullname:  # super().method(...), or a stored operation not named
             op = self._super_operation(fullname)
             if op is None:
                 return None
-            return _guarded(functools.partial(super_call, op), _default_return, op.label)
+            return _guarded(functools.partial(self._of_call, op), _default_return, op.label)
         if fullname == PARTIAL:
             hook = partial_hook()
             return _guarded(hook, _default_return, "functools.partial") if hook else None
         relation = self._constructed_relation(fullname)
         if relation is None:
-            return self.user_functions.result_hook(fullname)
+            hook = self.user_functions.result_hook(fullname)
+            if hook is None and self._is_variable(fullname):  # maybe a stored operation
+                return self._stored_hook
+            return hook
         return _guarded(_constructor(RELATIONS[relation]), _default_return, f"{relation}(...)")
+
+    def _of_call(self, op: Operation, ctx: FunctionContext) -> Type:
+        if is_super_call(ctx):
+            return super_call(op, ctx)
+        return stored_operation(self._relation_of, ctx)
+
+    def _is_variable(self, fullname: str) -> bool:
+        """A local name, or a module's variable: a call of it may be a stored operation."""
+        known = self._variables.get(fullname)
+        if known is not None and not self.user_functions.revalidate:
+            return known
+        if "." not in fullname:
+            found = True
+        else:
+            try:
+                node = self.lookup_fully_qualified(fullname)
+            except (KeyError, AssertionError):
+                node = None
+            found = node is not None and isinstance(node.node, Var)
+        self._variables[fullname] = found
+        return found
 
     def get_type_analyze_hook(self, fullname: str) -> Callable[[AnalyzeTypeContext], Type] | None:
         """A relation annotation: its ``str`` slots are unknown names (see _annotations)."""
@@ -329,6 +354,12 @@ class GeotypesPlugin(Plugin):
         self.settings = _config.load_or_exit(options.config_file)
         self.user_functions = UserFunctions(self, options, _guarded)
         self._operations: dict[str, Operation | None] = {}
+        self._variables: dict[str, bool] = {}
+        self._stored_hook = _guarded(
+            functools.partial(stored_operation, self._relation_of),
+            _default_return,
+            "a stored operation",
+        )
 
     def get_customize_class_mro_hook(
         self, fullname: str

@@ -76,7 +76,7 @@ class Line:
     notes: list[str] = field(default_factory=list)
     #: the message the runtime raises is one of these (and raises iff non-empty)
     runtime: frozenset[Message] = frozenset()
-    #: a stored callable: mypy's own generic check (arg-type, call-overload) speaks,
+    #: a stored bound method: mypy's own generic check (arg-type, call-overload) speaks,
     #: not the plugin
     loose: bool = False
     reveal: str | None = None
@@ -377,15 +377,24 @@ class LiteralProgram(Builder):
             args = [refs["self"], *positional]
         else:
             callee = f"{refs['self']}.{row.name}"
+        if shape == "stored" and row.subject is not None and self.operations % 2:
+            # every other stored method is read from the class: an unbound operation
+            callee = f"{row.owner}.{row.name}"
+            args = [refs["self"], *positional]
         if shape == "stored":
             stored = self.fresh("method_")
+            callee_is_unbound = callee == f"{row.owner}.{row.name}"
             self.emit(f"{stored} = {callee}")
             callee = stored
-            line.loose = True
-            # mypy's own check speaks: arg-type, or call-overload for an overloaded method
-            # (integrate has one overload per form)
-            code = "call-overload" if row.forms else "arg-type"
-            line.static, line.notes = ([Message(code, "")] if line.static else []), []
+            if row.subject is not None and not callee_is_unbound:
+                # a stored bound method: its subject's names are fixed in its signature, and
+                # mypy's own check speaks: arg-type, or call-overload for an overloaded
+                # method (integrate has one overload per form)
+                line.loose = True
+                code = "call-overload" if row.forms else "arg-type"
+                line.static, line.notes = ([Message(code, "")] if line.static else []), []
+            # a stored class method or unbound operation is checked by the plugin as the
+            # operation (geotypes_mypy/_stored.py)
         call = f"{callee}({', '.join(args)})"
         if row.name in oracle.OPERATORS and shape != "helper":
             (arg,) = positional

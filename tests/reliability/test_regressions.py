@@ -39,7 +39,8 @@ def _diagnostics(tmp_path: Path, source: str) -> list[tuple[int, str, str | None
 def test_class_method_stored_in_a_variable_is_still_checked(tmp_path: Path) -> None:
     """The class attribute hook loosened every read, so a stored class method
     (``make = PoseCoord.from_position_orientation``) accepted anything silently and
-    its results needed annotations; only reads that are called are loosened now."""
+    its results needed annotations; only reads that are called are loosened, and a
+    call of the stored operation is checked as the operation."""
     source = f"""
 from geotypes import OrientationCoord, PoseCoord, PositionCoord
 p = PositionCoord("e", "C", "f", "D", "b", [0.1, 0.2, 0.3])
@@ -53,8 +54,21 @@ good = OrientationCoord("a", "C", "b", "D", "b", {IDENTITY})
 pose = make(p, good)
 """
     got = _diagnostics(tmp_path, source)
-    assert [line for line, _, _ in got] == [6, 7, 9], got
-    assert all(code in ("arg-type", "misc") for _, _, code in got), got
+    errors = [(line, message, code) for line, message, code in got if code is not None]
+    assert sorted({line for line, _, _ in errors}) == [6, 7, 9], got
+    # the plugin checks a stored class method or unbound operation as the operation
+    # (geotypes_mypy/_stored.py), in its own words; mypy's generic errors are withdrawn
+    assert all(code.startswith("geo-") for _, _, code in errors), got
+    assert (
+        7,
+        "PoseCoord.from_position_orientation: the argument 'orientation' must be a "
+        "OrientationCoord, given int",
+        "geo-kind",
+    ) in errors, got
+    assert any(
+        line == 9 and message.startswith("PositionCoord.compose: the point of the argument")
+        for line, message, _ in errors
+    ), got
 
 
 def test_kind_errors_name_the_type_as_the_runtime_does(tmp_path: Path) -> None:
@@ -126,8 +140,11 @@ u(pose, p, 0.5)
     got = _diagnostics(tmp_path, source)
     assert sorted({line for line, _, _ in got}) == [14, 15, 16, 17], got
     codes = {line: code for line, _, code in got if code is not None}  # errors, not notes
-    assert set(codes.values()) <= {"arg-type", "misc", "call-overload"}, got
+    assert set(codes.values()) <= {"arg-type", "misc", "call-overload", "geo-point"}, got
     assert codes[15] == "call-overload", got  # the campaign's finding
+    # the unbound stored integrate is checked by the plugin as the operation (_stored),
+    # with the forms' message; with a wrong kind no overload fits, and mypy says so
+    assert codes[16] == "geo-point" and codes[17] == "call-overload", got
     lines = source.splitlines()
     namespace: dict[str, object] = {}
     exec("\n".join(lines[:13]), namespace)  # the correct calls run

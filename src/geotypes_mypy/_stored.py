@@ -1,0 +1,99 @@
+"""An operation called through a variable: ``compose = PositionCoord.compose``,
+``make = WrenchCoord.from_force_torque``, ``ops["then"](a, b)``.
+
+mypy gives no method hook to such a call: it asks for a *function* hook, by the
+variable's name (``compose``, ``module.compose``) or, for a callee that is no name,
+by the callable's own name (``compose of PositionCoord``). The callee's type, which
+mypy stores before it runs the hook, says which operation it is; the call is then
+checked as the operation, with the same messages, and mypy's own generic errors at
+the relation arguments are withdrawn. A stored *bound* method (``then = a.compose``)
+has its subject's names fixed in its signature, and is left to mypy, which reports a
+mismatch as ``[arg-type]``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from mypy.errorcodes import ARG_TYPE, MISC
+from mypy.nodes import (
+    FUNC_NO_INFO,
+    CallExpr,
+    Context,
+    Decorator,
+    FuncDef,
+    RefExpr,
+    SuperExpr,
+    Var,
+)
+from mypy.plugin import FunctionContext, MethodContext
+from mypy.types import AnyType, CallableType, Overloaded, Type, TypeOfAny, get_proper_type
+
+from geotypes.rules import OPERATIONS, Operation
+from geotypes_mypy._operations import operation_result
+from geotypes_mypy._withdraw import withdraw
+
+
+def is_super_call(ctx: FunctionContext) -> bool:
+    """``super().method(...)``: handled by ``_operations.super_call``."""
+    call = ctx.context
+    return isinstance(call, CallExpr) and isinstance(call.callee, SuperExpr)
+
+
+def stored_operation(relation_of: Callable[[str], str | None], ctx: FunctionContext) -> Type:
+    """The function hook of a call through a variable: an operation's check, or mypy's."""
+    call = ctx.context
+    if not isinstance(call, CallExpr):
+        return ctx.default_return_type
+    callee = get_proper_type(_declared_type(call, ctx))
+    if isinstance(callee, Overloaded):  # integrate's forms
+        callee = callee.items[0]
+    if not isinstance(callee, CallableType):
+        return ctx.default_return_type
+    op = _operation_of(callee, relation_of)
+    if op is None:
+        return ctx.default_return_type
+    unbound = bool(callee.arg_names) and callee.arg_names[0] == "self"
+    if not (op.classmethod or unbound):  # a bound method: mypy's own check speaks
+        return ctx.default_return_type
+    method_ctx = MethodContext(
+        type=AnyType(TypeOfAny.special_form),
+        arg_types=ctx.arg_types,
+        arg_kinds=ctx.arg_kinds,
+        callee_arg_names=ctx.callee_arg_names,
+        arg_names=ctx.arg_names,
+        default_return_type=ctx.default_return_type,
+        args=ctx.args,
+        context=ctx.context,
+        api=ctx.api,
+    )
+    places: list[Context] = [arg for group in ctx.args for arg in group]
+    withdraw(ctx.api, places, ARG_TYPE)
+    withdraw(ctx.api, [call], MISC, "Cannot infer")
+    return operation_result(op, method_ctx)
+
+
+def _declared_type(call: CallExpr, ctx: FunctionContext) -> Type | None:
+    """The callee's type before mypy applied the call's inferred type arguments (which
+    drops the callable's name): a variable's declared type, else the stored one."""
+    node = call.callee.node if isinstance(call.callee, RefExpr) else None
+    if isinstance(node, Var) and node.type is not None:
+        return node.type
+    lookup = getattr(ctx.api, "lookup_type_or_none", None)
+    return lookup(call.callee) if lookup is not None else None
+
+
+def _operation_of(
+    callee: CallableType, relation_of: Callable[[str], str | None]
+) -> Operation | None:
+    """The table's operation a callable is: the method it was defined as, in the class
+    it was defined in (an inherited operation names the relation it comes from)."""
+    definition = callee.definition
+    if isinstance(definition, Decorator):
+        definition = definition.func
+    if not isinstance(definition, FuncDef) or definition.info is FUNC_NO_INFO:
+        return None
+    relation = relation_of(definition.info.fullname)
+    if relation is None:
+        return None
+    return OPERATIONS.get((relation, definition.name))
