@@ -1050,7 +1050,7 @@ def operations_of(relation: str) -> tuple[Operation, ...]:
 VIOLATION: Final = (
     "{operation}: the {given} must equal the {expected} (expected {want}, given {got})"
 )
-KIND_ERROR: Final = "{operation}: {operand} must be a {kind}, given {got}"
+KIND_ERROR: Final = "{operation}: {operand} must be {article} {kind}, given {got}"
 NAME_ERROR: Final = "{operation}: the {slot} must be a non-empty name, given {got}"
 FORM_ERROR: Final = "{operation}: {operand} must be {alternatives}; given {given}"
 UNCHECKED: Final = (
@@ -1133,9 +1133,15 @@ def format_kind_error(operation: Operation, operand: str, got: str) -> str:
     return KIND_ERROR.format(
         operation=operation.label,
         operand=f"the {role}",
+        article=_article(operation.operand_kind(operand)),
         kind=operation.operand_kind(operand),
         got=got,
     )
+
+
+def _article(word: str) -> str:
+    """The indefinite article of a relation's name: an OrientationCoord, a PoseCoord."""
+    return "an" if word[:1] in "AEIOU" else "a"
 
 
 def format_name_error(relation: str, slot: Slot, got: str) -> str:

@@ -67,7 +67,8 @@ def kind_error(row: oracle.Row, operand: str, given: str) -> Message:
     """An argument that is not a relation of the kind the operation needs."""
     role = oracle._roles(row)[operand]
     want = kinds(row)[operand]
-    return Message("geo-kind", f"{label(row)}: the {role} must be a {want}, given {given}")
+    article = "an" if want[0] in "AEIOU" else "a"
+    return Message("geo-kind", f"{label(row)}: the {role} must be {article} {want}, given {given}")
 
 
 def pinned_error(kind: str, ref_frame: str, coord_frame: str) -> Message:

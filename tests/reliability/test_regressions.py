@@ -61,7 +61,7 @@ pose = make(p, good)
     assert all(code.startswith("geo-") for _, _, code in errors), got
     assert (
         7,
-        "PoseCoord.from_position_orientation: the argument 'orientation' must be a "
+        "PoseCoord.from_position_orientation: the argument 'orientation' must be an "
         "OrientationCoord, given int",
         "geo-kind",
     ) in errors, got
@@ -144,7 +144,8 @@ u(pose, p, 0.5)
     assert codes[15] == "call-overload", got  # the campaign's finding
     # the unbound stored integrate is checked by the plugin as the operation (_stored),
     # with the forms' message; with a wrong kind no overload fits, and mypy says so
-    assert codes[16] == "geo-point" and codes[17] == "call-overload", got
+    assert codes[16] == "geo-point", got
+    assert codes[17] == "call-overload", got
     lines = source.splitlines()
     namespace: dict[str, object] = {}
     exec("\n".join(lines[:13]), namespace)  # the correct calls run
