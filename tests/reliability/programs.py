@@ -386,10 +386,12 @@ class LiteralProgram(Builder):
             callee_is_unbound = callee == f"{row.owner}.{row.name}"
             self.emit(f"{stored} = {callee}")
             callee = stored
-            if row.subject is not None and not callee_is_unbound:
+            kind_error = any(message.code == "geo-kind" for message in line.static)
+            if row.subject is not None and (not callee_is_unbound or (row.forms and kind_error)):
                 # a stored bound method: its subject's names are fixed in its signature, and
                 # mypy's own check speaks: arg-type, or call-overload for an overloaded
-                # method (integrate has one overload per form)
+                # method (integrate has one overload per form); so does a stored unbound
+                # overloaded method given a wrong kind (no overload fits: no hook runs)
                 line.loose = True
                 code = "call-overload" if row.forms else "arg-type"
                 line.static, line.notes = ([Message(code, "")] if line.static else []), []
