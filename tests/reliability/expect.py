@@ -57,8 +57,11 @@ def violations(row: oracle.Row, names: dict[str, Names]) -> list[Message]:
 
 
 def hints(row: oracle.Row, names: dict[str, Names]) -> list[str]:
-    """The notes that accompany a broken call (other operation, swapped, inverse)."""
-    if not make_cases._violations(row, names):
+    """The notes that accompany a broken call (other operation, swapped, inverse): for
+    a broken constraint every form shares, not for a form error alone (no form fits:
+    the message lists the forms)."""
+    broken = make_cases._violations(row, names)
+    if not any(isinstance(v, make_cases.oracle.Expected) for v in broken):
         return []
     return make_cases._suggestions(row, names)
 
