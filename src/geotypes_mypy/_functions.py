@@ -347,6 +347,12 @@ def _formal(
                 return False
             continue
         kind, types = held
+        if isinstance(item, Instance) and _uses(item, variables):
+            # a name variable outside the held part (a mapping's key, a generator's
+            # send type) is one the check cannot follow
+            others = item.args[:1] if kind == "value" and len(item.args) == 2 else item.args
+            if len(item.args) != 1 and any(_uses(a, variables) for a in others):
+                return False
         items = [_relations_of(t, variables) for t in types]
         if any(i is None for i in items):
             return False

@@ -147,3 +147,19 @@ def static_unknown_names_in_elements(name: str) -> None:
 
 def runtime_unknown_names_in_elements() -> None:
     centroid([E_F, _offset("g", "f")], E_F)
+
+
+@geotypes.checked
+def deeper(groups: list[list[Offset[C, P, F]]], reference: Offset[C, P, F]) -> None:
+    """Relations two levels down: left to mypy (which joins their names)."""
+
+
+@geotypes.checked
+def keyed(by_offset: dict[Offset[C, P, F], int], reference: Offset[C, P, F]) -> None:
+    """A name variable in a mapping's key: left to mypy."""
+
+
+def static_deeper_nesting_is_mypy_s() -> None:
+    # E[list-item]: List item 0 has incompatible type "PositionCoord[Literal['g'], Literal['g'], Literal['f'], Literal['f'], Literal['r']]"; expected "PositionCoord[Literal['e'], Literal['e'], Literal['f'], Literal['f'], Literal['r']]"
+    deeper([[E_F], [G_F]], E_F)
+    keyed({}, E_F)
