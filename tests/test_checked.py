@@ -12,6 +12,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from typing import Literal, TypeVar
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 import geotypes
 from geotypes import PositionCoord, SemanticError
@@ -227,3 +229,28 @@ def test_the_decorated_function_keeps_its_name_and_result() -> None:
     assert identity(given) is given
     assert identity.__name__ == "identity"
     assert identity.__doc__ == "Its own docstring."
+
+
+@given(
+    st.lists(st.sampled_from("abc"), max_size=6),
+    st.sampled_from([list, tuple, deque]),
+)
+def test_elements_bind_in_order_property(points: list[str], container: type) -> None:
+    """A collection's elements bind one variable: the call raises exactly when two
+    points differ, naming the first element that differs from the first one."""
+
+    @geotypes.checked
+    def same(xs: Sequence[PositionCoord[C, str, str, str, str]]) -> None:
+        pass
+
+    values = container(position(p, "r") for p in points)
+    differing = [p for p in points if p != points[0]]
+    if not differing:
+        same(values)
+        return
+    with pytest.raises(SemanticError) as caught:
+        same(values)
+    assert str(caught.value) == (
+        "same: the point of an element of argument 'xs' must equal the point of another "
+        f'element of argument \'xs\' (expected "{points[0]}", given "{differing[0]}")'
+    )

@@ -313,6 +313,8 @@ class _Plan:
     #: the name variables, and the class a method is defined in (its ``__qualname__``)
     variables: frozenset[TypeVar] = frozenset()
     owner: str | None = None
+    #: a name variable is constrained: every call takes the slow path
+    constrained: bool = False
     #: per class of ``self``: the owner's name variables, and those its bases fix
     classes: dict[type, tuple[frozenset[TypeVar], dict[TypeVar, str]]] = field(
         default_factory=dict, compare=False
@@ -354,6 +356,7 @@ class _Plan:
             tuple(positional),
             variables,
             owner if method else None,
+            any(v.__constraints__ for v in variables),
         )
 
     def class_names(self, instance: object) -> tuple[frozenset[TypeVar], dict[TypeVar, str]]:
@@ -399,9 +402,11 @@ class _Plan:
     ) -> dict[TypeVar, str] | None:
         """The fast path: every literal allowed and every variable's names all equal (then
         no equality is broken); the names bound, or None to take the slow path."""
-        env: dict[TypeVar, str] = dict(fixed)
+        if self.constrained:
+            return None  # the slow path checks the constraints
+        env: dict[TypeVar, str] = dict(fixed) if fixed else {}
         for formal in self.formals:
-            if formal.name not in arguments or formal.variable in fixed:
+            if formal.name not in arguments or (fixed and formal.variable in fixed):
                 continue
             for item in _items(formal, arguments[formal.name]):
                 if not _fits(formal, item, env):
@@ -488,34 +493,28 @@ def _items(formal: _Formal, value: object) -> Iterable[object]:
 def _fits(formal: _Formal, value: object, env: dict[TypeVar, str]) -> bool:
     if formal.variable is not None:
         if isinstance(value, str):
-            if formal.variable.__constraints__:
-                return False  # the slow path checks the constraints
             return env.setdefault(formal.variable, value) == value
         return True
-    if not _relation_fits(formal.relations, value, env):
-        return False
-    return all(
-        _relation_fits(relations, item, env)
-        for holder in formal.holders
-        for relations, _, item in holder.elements(value)
-    )
-
-
-def _relation_fits(
-    relations: tuple[_Relation, ...], value: object, env: dict[TypeVar, str]
-) -> bool:
-    for relation in relations:
+    for relation in formal.relations:
         if isinstance(value, relation.cls):
-            names: tuple[str, ...] = value.names  # type: ignore[attr-defined]
-            for pattern, name in zip(relation.patterns, names, strict=True):
-                if pattern is None:
-                    continue
-                if isinstance(pattern, frozenset):
-                    if name not in pattern:
-                        return False
-                elif pattern.__constraints__ or env.setdefault(pattern, name) != name:
-                    return False
-            return True
+            return _names_fit(relation, value.names, env)  # type: ignore[attr-defined]
+    for holder in formal.holders:
+        for relations, _, item in holder.elements(value):
+            held = next((r for r in relations if isinstance(item, r.cls)), None)
+            if held is not None and not _names_fit(held, item.names, env):  # type: ignore[attr-defined]
+                return False
+    return True
+
+
+def _names_fit(relation: _Relation, names: tuple[str, ...], env: dict[TypeVar, str]) -> bool:
+    for pattern, name in zip(relation.patterns, names, strict=True):
+        if pattern is None:
+            continue
+        if isinstance(pattern, frozenset):
+            if name not in pattern:
+                return False
+        elif env.setdefault(pattern, name) != name:
+            return False
     return True
 
 
