@@ -30,13 +30,16 @@ a relation slot) are left to mypy.
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Protocol, TypeVar
 
 from mypy.checker import TypeChecker
 from mypy.expandtype import expand_type
 from mypy.maptype import map_instance_to_supertype
 from mypy.nodes import (
+    ARG_POS,
+    ARG_STAR,
+    ARG_STAR2,
     FUNC_NO_INFO,
     Context,
     Decorator,
@@ -88,6 +91,7 @@ from geotypes.rules import (
     one_of,
     quote,
 )
+from geotypes_mypy._arguments import star2_item, star_item
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
 from geotypes_mypy._names import Names, literal_of, names_of
 from geotypes_mypy._operations import PACKAGE
@@ -231,6 +235,9 @@ class Formal:
     variable: TypeVarType | None = None
     relations: Relations = ()
     holders: tuple[Holder, ...] = ()
+    #: a ``*args`` or ``**kwargs`` parameter
+    star: bool = False
+    star2: bool = False
 
 
 @dataclass(frozen=True)
@@ -377,7 +384,8 @@ def plan_of(label: str, signature: CallableType) -> Plan | None:
         if formal is False:
             return None
         if isinstance(formal, Formal):
-            formals.append(formal)
+            kind = signature.arg_kinds[index]
+            formals.append(replace(formal, star=kind == ARG_STAR, star2=kind == ARG_STAR2))
     if not formals:
         return None
     return Plan(label, signature, tuple(formals), frozenset(variables))
@@ -660,11 +668,40 @@ def _check(
     for formal in call.plan.formals:
         if formal.index >= len(ctx.arg_types):
             continue
-        for actual, expr in zip(ctx.arg_types[formal.index], ctx.args[formal.index], strict=False):
+        for actual, expr in _actuals(formal, ctx):
             if replaced is not None:
                 actual = replaced.get(id(expr), actual)
             call.argument(formal, actual, expr)
     return call
+
+
+def _actuals(
+    formal: Formal, ctx: FunctionContext | MethodContext
+) -> Iterator[tuple[Type, Expression]]:
+    """The actual arguments of a parameter, a splat spread: ``*xs`` gives the item that
+    lands in this parameter (each item, for a ``*args`` parameter), ``**kw`` the value
+    of its key (an item that cannot be told is Any, an unknown name)."""
+    index = formal.index
+    kinds = ctx.arg_kinds[index] if index < len(ctx.arg_kinds) else []
+    for position, (actual, expr) in enumerate(
+        zip(ctx.arg_types[index], ctx.args[index], strict=False)
+    ):
+        kind = kinds[position] if position < len(kinds) else ARG_POS
+        if kind == ARG_STAR:
+            proper = get_proper_type(actual)
+            if formal.star and isinstance(proper, TupleType):
+                for item in proper.items:
+                    yield item, expr
+                continue
+            # the items of one splat fill consecutive parameters: this one's is the n-th
+            nth = sum(1 for earlier in ctx.args[:index] for e in earlier if e is expr)
+            yield star_item(actual, nth, ctx.api), expr
+        elif kind == ARG_STAR2 and formal.name is not None and not formal.star2:
+            yield star2_item(actual, formal.name, ctx.api), expr
+        elif kind == ARG_STAR2:
+            yield star2_item(actual, "", ctx.api), expr
+        else:
+            yield actual, expr
 
 
 def _inverses(
