@@ -91,6 +91,7 @@ _VALIDATE = ("ROTATION_TOLERANCE", "get_rotation_tolerance", "rotation_tolerance
 _LAZY = {
     **dict.fromkeys(_VALIDATE, "geotypes._validate"),
     "checked": "geotypes._checked",
+    "accelerated": "geotypes._relation",  # whether the compiled accelerator runs (a bool)
     "RelationGraph": "geotypes._graph",
     **{
         name: "geotypes._relations"

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 import numbers as _numbers
+import os
 import sys
 import types
 from collections.abc import Callable, Iterator, Mapping
@@ -754,8 +755,97 @@ def _exec(source: str, name: str, namespace: dict[str, object]) -> Callable[...,
 
 
 def install_operations(classes: Mapping[str, type[Relation]]) -> None:
-    """Give every class of ``classes`` (by name) the operations of its table row."""
+    """Give every class of ``classes`` (by name) the operations of its table row.
+
+    With the compiled accelerator (``accelerated``), an operation it can run is
+    installed as its engine driven by the same row, the generated method as its fallback.
+    """
     for name, cls in classes.items():
         for op in rules.operations_of(name):
             method = _compile_operation(op, classes)
-            setattr(cls, op.name, classmethod(method) if op.classmethod else method)
+            installed: object = classmethod(method) if op.classmethod else method
+            if _accel is not None and _accelerable(op, _accel.KERNELS):
+                fallback = types.MethodType(method, cls) if op.classmethod else method
+                installed = _accelerate(_accel, op, fallback, classes)
+            setattr(cls, op.name, installed)
+
+
+# --------------------------------------------------------------------------
+# The compiled accelerator (``_accel.c``), optional.
+# --------------------------------------------------------------------------
+
+
+def _load_accelerator() -> types.ModuleType | None:
+    """The compiled engine, unless ``GEOTYPES_PURE_PYTHON`` is set or it was not built."""
+    if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
+        return None
+    try:
+        from geotypes import _accel  # compiled by hatch_build.py (typed by _accel.pyi)
+    except ImportError:
+        return None
+    _accel.configure(Relation.__dict__["_names"], CoordRelation.__dict__["_numbers"])
+    return _accel
+
+
+_accel: Final = _load_accelerator()
+
+#: Whether the operations of single relations run in the compiled accelerator
+#: (``geotypes.accelerated``); False: the generated Python methods only.
+accelerated: Final = _accel is not None
+
+
+def _accelerable(op: rules.Operation, kernels: tuple[str, ...]) -> bool:
+    """Whether the accelerator runs ``op``: relation operands only, one kernel it has (or none)."""
+    if op.forms or not all(param.is_relation for param in op.params):
+        return False
+    result = rules.RELATIONS.get(op.result.kind)
+    if op.kernel is None:  # names only: a semantic relation's operation
+        return result is not None and not result.coordinate
+    if op.kernel not in kernels:
+        return False
+    return (op.result.kind == "float") == (op.kernel == "power")
+
+
+def _accelerate(
+    accel: types.ModuleType,
+    op: rules.Operation,
+    fallback: Callable[..., object],
+    classes: Mapping[str, type[Relation]],
+) -> object:
+    """The accelerator's method for ``op``: the row's kinds, slots, constraints and result."""
+    operands = op.operands
+    kinds = [op.operand_kind(operand) for operand in operands]
+    rows = [rules.RELATIONS[kind] for kind in kinds]
+
+    def index(ref: rules.Ref) -> tuple[int, int]:
+        operand, slot = ref
+        position = operands.index(operand)
+        return position, rows[position].slots.index(slot)
+
+    constraints = tuple((*index(c.given), *index(c.expected)) for c in op.constraints)
+    sources = tuple(index(ref) for ref in op.result.slots)
+    share = next(
+        (
+            position
+            for position, row in enumerate(rows)
+            if sources == tuple((position, slot) for slot in range(len(row.slots)))
+        ),
+        -1,
+    )
+    shapes = tuple(row.shape if op.kernel is not None else None for row in rows)
+    result = classes.get(op.result.kind, float)  # float: power
+    return accel.operation(
+        fallback,
+        op.classmethod,
+        op.name,
+        op.label,
+        _operation_doc(op),
+        tuple(classes[kind] for kind in kinds),
+        tuple(len(row.slots) for row in rows),
+        shapes,
+        constraints,
+        result,
+        sources,
+        share,
+        op.kernel,
+    )

@@ -1,0 +1,75 @@
+"""Build hook: compile the optional accelerator ``geotypes._accel`` from ``src/geotypes/_accel.c``.
+
+Wheels: the extension is compiled into the build directory and shipped as
+``geotypes/_accel<EXT_SUFFIX>``; the wheel is then platform-specific. Editable installs:
+it is compiled in place, beside ``_accel.c`` (git ignores it), where the ``.pth`` of
+the editable wheel finds it. A failed compile (no compiler, no Python headers, no
+numpy headers) warns and installs the pure-Python runtime, which is complete on its
+own; ``GEOTYPES_PURE_PYTHON=1`` at build time skips the compile.
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import subprocess
+import sys
+import sysconfig
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from hatchling.builders.hooks.plugin.interface import BuildHookInterface
+
+SOURCE = Path("src", "geotypes", "_accel.c")
+
+
+def compile_accelerator(root: Path, out_dir: Path) -> Path:
+    """Compile the extension into ``out_dir``; CalledProcessError or OSError if it fails."""
+    import numpy  # the build requirement: its C headers
+
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    target = out_dir / f"_accel{suffix}"
+    compiler = shlex.split(os.environ.get("CC") or sysconfig.get_config_var("CC") or "cc")
+    flags = ["-O2", "-fPIC", "-shared", "-ffp-contract=off", "-fno-strict-aliasing"]
+    if sys.platform == "darwin":
+        flags += ["-undefined", "dynamic_lookup"]
+    command = [
+        *compiler,
+        *flags,
+        f"-I{sysconfig.get_paths()['include']}",
+        f"-I{numpy.get_include()}",
+        str(root / SOURCE),
+        "-o",
+        str(target),
+    ]
+    subprocess.run(command, check=True, capture_output=True, text=True)
+    return target
+
+
+class AcceleratorBuildHook(BuildHookInterface):  # type: ignore[type-arg]
+    """Compile ``geotypes._accel`` for the wheel (or in place for an editable install)."""
+
+    def initialize(self, version: str, build_data: dict[str, Any]) -> None:
+        if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
+            self.app.display_info("geotypes: GEOTYPES_PURE_PYTHON is set: no accelerator")
+            return
+        if sys.platform == "win32":
+            self.app.display_warning("geotypes: no accelerator on Windows: pure Python")
+            return
+        root = Path(self.root)
+        editable = version == "editable"
+        out_dir = root / SOURCE.parent if editable else Path(tempfile.mkdtemp(prefix="geotypes-"))
+        try:
+            target = compile_accelerator(root, out_dir)
+        except (ImportError, OSError, subprocess.CalledProcessError) as error:
+            detail = getattr(error, "stderr", None) or str(error)
+            self.app.display_warning(
+                "geotypes: the accelerator did not compile; installing the pure-Python "
+                f"runtime (slower single-relation operations, same results): {detail.strip()}"
+            )
+            return
+        build_data["pure_python"] = False
+        build_data["infer_tag"] = True
+        if not editable:
+            build_data["force_include"][str(target)] = f"geotypes/{target.name}"

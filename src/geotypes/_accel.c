@@ -1,0 +1,868 @@
+/* geotypes._accel: the compiled engine of the single-relation hot path.
+ *
+ * It holds no rule of its own. At import, geotypes._relation hands it, per
+ * operation of the rules table, what the table says: the operand classes, the
+ * (operand, slot) pairs that must hold equal names, where each name of the
+ * result comes from, the kernel and the shapes of the operands' numbers. An
+ * Operation object is then installed as the method. A call takes the happy path
+ * here (exact classes, equal names, single relations of native float64 numbers):
+ * it compares the names, does the small matrix maths on the doubles and builds
+ * the result relation. Anything else (a broken constraint, a subclass, a batch,
+ * keywords, a result that is not finite) is handed unchanged to the generated
+ * Python method, which raises the table's message: messages are written once.
+ *
+ * Like the Python path, results are not validated (an overflow is an error when
+ * the numbers are first read, see _relation._readable) and their numbers are
+ * fresh arrays that no caller sees before they are sealed.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <structmember.h>
+#include <math.h>
+#include <string.h>
+
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+
+#define MAX_OPERANDS 3
+#define MAX_CONSTRAINTS 16
+#define MAX_SLOTS 12
+
+enum {
+    K_NONE = -1,
+    K_MATMUL_OTHER_SELF,
+    K_MATMUL_SELF_OTHER,
+    K_TRANSPOSE,
+    K_STACK_PAIR,
+    K_POWER,
+    K_ROTATE_VECTOR,
+    K_ROTATE_PAIR,
+    K_POSE_TRANSFORM,
+    K_POSE_TRANSLATE,
+    K_POSE_ROTATE_FRAME,
+    K_POSE_ROTATE_REFERENCE,
+    K_POSE_INVERSE,
+    K_POSE_FROM_PARTS,
+    K_POSE_POSITION,
+    K_POSE_ORIENTATION,
+    K_TWIST_CHANGE_POINT,
+    K_WRENCH_CHANGE_POINT,
+    K_VELOCITY_CHANGE_POINT,
+    K_TORQUE_CHANGE_POINT,
+    K_NEGATE,
+    K_ADD,
+    K_SUBTRACT,
+    K_FIRST_HALF,
+    K_SECOND_HALF,
+    K_COUNT
+};
+
+/* The kernel names of the rules table (Operation.kernel), in enum order. */
+static const char *const kernel_names[K_COUNT] = {
+    "matmul_other_self", "matmul_self_other", "transpose", "stack_pair", "power",
+    "rotate_vector", "rotate_pair", "pose_transform", "pose_translate", "pose_rotate_frame",
+    "pose_rotate_reference", "pose_inverse", "pose_from_parts", "pose_position",
+    "pose_orientation", "twist_change_point", "wrench_change_point", "velocity_change_point",
+    "torque_change_point", "negate", "add", "subtract", "first_half", "second_half",
+};
+
+/* Slot offsets of Relation._names and CoordRelation._numbers (set by configure). */
+static Py_ssize_t names_offset = -1;
+static Py_ssize_t numbers_offset = -1;
+
+#define SLOT(obj, offset) (*(PyObject **)((char *)(obj) + (offset)))
+
+typedef struct {
+    PyObject_HEAD
+    vectorcallfunc vectorcall;
+    PyObject *fallback; /* the generated Python method (bound to the class for a class method) */
+    PyObject *name;
+    PyObject *qualname;
+    PyObject *doc;
+    PyObject *module;
+    int operands;
+    PyTypeObject *types[MAX_OPERANDS];
+    Py_ssize_t slots[MAX_OPERANDS];    /* the number of names of each operand */
+    int size[MAX_OPERANDS];            /* doubles in each operand's numbers (0: no numbers) */
+    int ndim[MAX_OPERANDS];
+    npy_intp dims[MAX_OPERANDS][2];
+    int constraints;
+    signed char constraint[MAX_CONSTRAINTS][4]; /* given operand, slot, expected operand, slot */
+    PyTypeObject *result_type;
+    int result_slots;
+    signed char source[MAX_SLOTS][2];           /* operand, slot of each name of the result */
+    int share;                                   /* an operand whose names the result shares, or -1 */
+    int kernel;
+    int view;                                    /* the result's numbers are a view of the subject's */
+    int out_ndim;                                /* -1: a float; 0: no numbers */
+    npy_intp out_dims[2];
+} OperationObject;
+
+/* 1 if two names are equal, 0 if not, -1 if they are not both exact str (ask Python). */
+static inline int
+same_name(PyObject *a, PyObject *b)
+{
+    if (a == b) {
+        return 1;
+    }
+    if (!PyUnicode_CheckExact(a) || !PyUnicode_CheckExact(b)) {
+        return -1;
+    }
+    Py_ssize_t length = PyUnicode_GET_LENGTH(a);
+    int kind = PyUnicode_KIND(a);
+    if (length != PyUnicode_GET_LENGTH(b) || kind != PyUnicode_KIND(b)) {
+        return 0;
+    }
+    return memcmp(PyUnicode_DATA(a), PyUnicode_DATA(b), (size_t)length * (size_t)kind) == 0;
+}
+
+/* Copy the numbers of a single relation into x (row-major); 0 if they are not plain. */
+static inline int
+load(PyObject *object, const OperationObject *op, int index, double *x)
+{
+    if (object == NULL || !PyArray_Check(object)) {
+        return 0;
+    }
+    PyArrayObject *array = (PyArrayObject *)object;
+    int ndim = op->ndim[index];
+    if (PyArray_NDIM(array) != ndim || PyArray_TYPE(array) != NPY_DOUBLE ||
+        !PyArray_ISNOTSWAPPED(array)) {
+        return 0;
+    }
+    const npy_intp *dims = PyArray_DIMS(array);
+    const npy_intp *strides = PyArray_STRIDES(array);
+    const char *data = PyArray_BYTES(array);
+    if (ndim == 1) {
+        npy_intp n = dims[0], s = strides[0];
+        if (n != op->dims[index][0]) {
+            return 0;
+        }
+        if (x == NULL) {
+            return 1;
+        }
+        for (npy_intp i = 0; i < n; i++) {
+            memcpy(x + i, data + i * s, sizeof(double));
+        }
+        return 1;
+    }
+    npy_intp rows = dims[0], cols = dims[1], s0 = strides[0], s1 = strides[1];
+    if (rows != op->dims[index][0] || cols != op->dims[index][1]) {
+        return 0;
+    }
+    if (x == NULL) {
+        return 1;
+    }
+    for (npy_intp i = 0; i < rows; i++) {
+        for (npy_intp j = 0; j < cols; j++) {
+            memcpy(x + i * cols + j, data + i * s0 + j * s1, sizeof(double));
+        }
+    }
+    return 1;
+}
+
+/* C = A B for n x n row-major matrices, each sum from left to right. */
+static inline void
+matmul(const double *a, const double *b, double *c, int n)
+{
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) {
+            double sum = a[i * n] * b[j];
+            for (int k = 1; k < n; k++) {
+                sum += a[i * n + k] * b[k * n + j];
+            }
+            c[i * n + j] = sum;
+        }
+    }
+}
+
+/* out = base (+ or -) a x b, component by component, as the kernels on Python floats. */
+static inline void
+add_cross(const double *base, const double *a, const double *b, double sign, double *out)
+{
+    double c0 = a[1] * b[2] - a[2] * b[1];
+    double c1 = a[2] * b[0] - a[0] * b[2];
+    double c2 = a[0] * b[1] - a[1] * b[0];
+    if (sign > 0) {
+        out[0] = base[0] + c0, out[1] = base[1] + c1, out[2] = base[2] + c2;
+    }
+    else {
+        out[0] = base[0] - c0, out[1] = base[1] - c1, out[2] = base[2] - c2;
+    }
+}
+
+/* The kernel of one operation on single relations: x[i] are the operands' numbers. */
+static void
+run_kernel(const OperationObject *op, double x[MAX_OPERANDS][16], double *out, double *scalar)
+{
+    const double *a = x[0], *b = x[1], *c = x[2];
+    int n = op->size[0];
+    switch (op->kernel) {
+    case K_MATMUL_OTHER_SELF: /* M_other M */
+        matmul(b, a, out, (int)op->dims[0][0]);
+        break;
+    case K_MATMUL_SELF_OTHER: /* M M_other */
+        matmul(a, b, out, (int)op->dims[0][0]);
+        break;
+    case K_TRANSPOSE:
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                out[i * 3 + j] = a[j * 3 + i];
+            }
+        }
+        break;
+    case K_STACK_PAIR:
+        memcpy(out, a, 3 * sizeof(double));
+        memcpy(out + 3, b, 3 * sizeof(double));
+        break;
+    case K_POWER: {
+        double sum = a[0] * b[0];
+        for (int i = 1; i < 6; i++) {
+            sum += a[i] * b[i];
+        }
+        *scalar = sum;
+        break;
+    }
+    case K_ROTATE_VECTOR: /* R v with (v, R) */
+        for (int i = 0; i < 3; i++) {
+            out[i] = b[i * 3] * a[0] + b[i * 3 + 1] * a[1] + b[i * 3 + 2] * a[2];
+        }
+        break;
+    case K_ROTATE_PAIR: /* [R u; R w] with ([u; w], R) */
+        for (int k = 0; k < 2; k++) {
+            for (int i = 0; i < 3; i++) {
+                out[k * 3 + i] =
+                    a[k * 3] * b[i * 3] + a[k * 3 + 1] * b[i * 3 + 1] + a[k * 3 + 2] * b[i * 3 + 2];
+            }
+        }
+        break;
+    case K_POSE_TRANSFORM: /* R p + t with (T, p) */
+        for (int i = 0; i < 3; i++) {
+            out[i] = (a[i * 4] * b[0] + a[i * 4 + 1] * b[1] + a[i * 4 + 2] * b[2]) + a[i * 4 + 3];
+        }
+        break;
+    case K_POSE_TRANSLATE: /* [R, t + p] */
+        memcpy(out, a, 16 * sizeof(double));
+        for (int i = 0; i < 3; i++) {
+            out[i * 4 + 3] += b[i];
+        }
+        break;
+    case K_POSE_ROTATE_FRAME: /* [R R_arg, t] */
+        memcpy(out, a, 16 * sizeof(double));
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                out[i * 4 + j] =
+                    a[i * 4] * b[j] + a[i * 4 + 1] * b[3 + j] + a[i * 4 + 2] * b[6 + j];
+            }
+        }
+        break;
+    case K_POSE_ROTATE_REFERENCE: /* [R_arg R, R_arg t] */
+        memcpy(out, a, 16 * sizeof(double));
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 4; j++) {
+                out[i * 4 + j] = b[i * 3] * a[j] + b[i * 3 + 1] * a[4 + j] + b[i * 3 + 2] * a[8 + j];
+            }
+        }
+        break;
+    case K_POSE_INVERSE: /* [R^T, -R^T t; 0 1] */
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                out[i * 4 + j] = a[j * 4 + i];
+            }
+            out[i * 4 + 3] = -(a[i] * a[3] + a[4 + i] * a[7] + a[8 + i] * a[11]);
+        }
+        out[12] = 0.0, out[13] = 0.0, out[14] = 0.0, out[15] = 1.0;
+        break;
+    case K_POSE_FROM_PARTS: /* [R p; 0 1] with (p, R) */
+        for (int i = 0; i < 3; i++) {
+            out[i * 4] = b[i * 3], out[i * 4 + 1] = b[i * 3 + 1], out[i * 4 + 2] = b[i * 3 + 2];
+            out[i * 4 + 3] = a[i];
+        }
+        out[12] = 0.0, out[13] = 0.0, out[14] = 0.0, out[15] = 1.0;
+        break;
+    case K_POSE_POSITION:
+        out[0] = a[3], out[1] = a[7], out[2] = a[11];
+        break;
+    case K_POSE_ORIENTATION:
+        for (int i = 0; i < 3; i++) {
+            memcpy(out + i * 3, a + i * 4, 3 * sizeof(double));
+        }
+        break;
+    case K_TWIST_CHANGE_POINT: /* [v + w x p; w] with ([v; w], p) */
+        add_cross(a, a + 3, b, 1.0, out);
+        memcpy(out + 3, a + 3, 3 * sizeof(double));
+        break;
+    case K_WRENCH_CHANGE_POINT: /* [f; t - p x f] with ([f; t], p) */
+        memcpy(out, a, 3 * sizeof(double));
+        add_cross(a + 3, b, a, -1.0, out + 3);
+        break;
+    case K_VELOCITY_CHANGE_POINT: /* v + w x p with (v, p, w) */
+        add_cross(a, c, b, 1.0, out);
+        break;
+    case K_TORQUE_CHANGE_POINT: /* t - p x f with (t, p, f) */
+        add_cross(a, b, c, -1.0, out);
+        break;
+    case K_NEGATE:
+        for (int i = 0; i < n; i++) {
+            out[i] = -a[i];
+        }
+        break;
+    case K_ADD:
+        for (int i = 0; i < n; i++) {
+            out[i] = a[i] + b[i];
+        }
+        break;
+    case K_SUBTRACT:
+        for (int i = 0; i < n; i++) {
+            out[i] = a[i] - b[i];
+        }
+        break;
+    case K_FIRST_HALF:
+        memcpy(out, a, 3 * sizeof(double));
+        break;
+    case K_SECOND_HALF:
+        memcpy(out, a + 3, 3 * sizeof(double));
+        break;
+    default:
+        break;
+    }
+}
+
+/* A read-only view of the subject's numbers (as the Python path's ``.T`` and slices are). */
+static PyObject *
+view_of(const OperationObject *op, PyObject *object)
+{
+    PyArrayObject *array = (PyArrayObject *)object;
+    const npy_intp *strides = PyArray_STRIDES(array);
+    npy_intp view_strides[2];
+    char *data = PyArray_BYTES(array);
+    switch (op->kernel) {
+    case K_TRANSPOSE:
+        view_strides[0] = strides[1], view_strides[1] = strides[0];
+        break;
+    case K_POSE_POSITION: /* column 3 of the first three rows */
+        view_strides[0] = strides[0], data += 3 * strides[1];
+        break;
+    case K_POSE_ORIENTATION:
+        view_strides[0] = strides[0], view_strides[1] = strides[1];
+        break;
+    case K_SECOND_HALF:
+        data += 3 * strides[0];
+        /* fall through */
+    default: /* K_FIRST_HALF */
+        view_strides[0] = strides[0];
+        break;
+    }
+    PyArray_Descr *descr = PyArray_DESCR(array);
+    Py_INCREF(descr);
+    PyObject *view = PyArray_NewFromDescr(&PyArray_Type, descr, op->out_ndim,
+                                          (npy_intp *)op->out_dims, view_strides, data, 0, NULL);
+    if (view == NULL) {
+        return NULL;
+    }
+    Py_INCREF(object);
+    if (PyArray_SetBaseObject((PyArrayObject *)view, object) < 0) {
+        Py_DECREF(view);
+        return NULL;
+    }
+    return view;
+}
+
+static PyObject *
+operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, PyObject *kwnames)
+{
+    OperationObject *op = (OperationObject *)callable;
+    Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
+    PyObject *names[MAX_OPERANDS];
+    double x[MAX_OPERANDS][16];
+    double out[16];
+    double scalar = 0.0;
+
+    if (kwnames != NULL || nargs != op->operands) {
+        goto fallback;
+    }
+    for (int i = 0; i < op->operands; i++) {
+        if (Py_TYPE(args[i]) != op->types[i]) {
+            goto fallback;
+        }
+        names[i] = SLOT(args[i], names_offset);
+        if (names[i] == NULL || !PyTuple_CheckExact(names[i]) ||
+            PyTuple_GET_SIZE(names[i]) != op->slots[i]) {
+            goto fallback;
+        }
+    }
+    for (int k = 0; k < op->constraints; k++) {
+        const signed char *c = op->constraint[k];
+        if (same_name(PyTuple_GET_ITEM(names[c[0]], c[1]), PyTuple_GET_ITEM(names[c[2]], c[3])) !=
+            1) {
+            goto fallback;
+        }
+    }
+    if (op->kernel != K_NONE) {
+        for (int i = 0; i < op->operands; i++) {
+            if (!load(SLOT(args[i], numbers_offset), op, i, op->view ? NULL : x[i])) {
+                goto fallback;
+            }
+        }
+        if (!op->view) {
+            run_kernel(op, x, out, &scalar);
+        }
+        if (op->out_ndim < 0) {
+            if (!isfinite(scalar)) {
+                goto fallback; /* Python raises the overflow error */
+            }
+            return PyFloat_FromDouble(scalar);
+        }
+    }
+
+    PyObject *result_names;
+    if (op->share >= 0) {
+        result_names = names[op->share];
+        Py_INCREF(result_names);
+    }
+    else {
+        result_names = PyTuple_New(op->result_slots);
+        if (result_names == NULL) {
+            return NULL;
+        }
+        for (int k = 0; k < op->result_slots; k++) {
+            PyObject *name = PyTuple_GET_ITEM(names[op->source[k][0]], op->source[k][1]);
+            Py_INCREF(name);
+            PyTuple_SET_ITEM(result_names, k, name);
+        }
+    }
+    PyObject *numbers = NULL;
+    if (op->view) {
+        numbers = view_of(op, SLOT(args[0], numbers_offset));
+        if (numbers == NULL) {
+            Py_DECREF(result_names);
+            return NULL;
+        }
+    }
+    else if (op->out_ndim > 0) {
+        numbers = PyArray_SimpleNew(op->out_ndim, (npy_intp *)op->out_dims, NPY_DOUBLE);
+        if (numbers == NULL) {
+            Py_DECREF(result_names);
+            return NULL;
+        }
+        npy_intp count = op->out_dims[0] * (op->out_ndim == 2 ? op->out_dims[1] : 1);
+        memcpy(PyArray_DATA((PyArrayObject *)numbers), out, (size_t)count * sizeof(double));
+    }
+    PyTypeObject *type = op->result_type;
+    PyObject *result = type->tp_alloc(type, 0);
+    if (result == NULL) {
+        Py_DECREF(result_names);
+        Py_XDECREF(numbers);
+        return NULL;
+    }
+    SLOT(result, names_offset) = result_names;
+    if (numbers != NULL) {
+        SLOT(result, numbers_offset) = numbers;
+    }
+    return result;
+
+fallback:
+    return PyObject_Vectorcall(op->fallback, args, nargsf, kwnames);
+}
+
+static void
+operation_dealloc(PyObject *self)
+{
+    OperationObject *op = (OperationObject *)self;
+    Py_XDECREF(op->fallback);
+    Py_XDECREF(op->name);
+    Py_XDECREF(op->qualname);
+    Py_XDECREF(op->doc);
+    Py_XDECREF(op->module);
+    for (int i = 0; i < op->operands; i++) {
+        Py_XDECREF(op->types[i]);
+    }
+    Py_XDECREF(op->result_type);
+    Py_TYPE(self)->tp_free(self);
+}
+
+/* A method: bound like a function (an instance gives a bound method). */
+static PyObject *
+method_get(PyObject *self, PyObject *obj, PyObject *type)
+{
+    if (obj == NULL || obj == Py_None) {
+        Py_INCREF(self);
+        return self;
+    }
+    return PyMethod_New(self, obj);
+}
+
+/* A class method: the fallback is already bound to the owner, the class is not an operand. */
+static PyObject *
+classmethod_get(PyObject *self, PyObject *obj, PyObject *type)
+{
+    Py_INCREF(self);
+    return self;
+}
+
+static PyObject *
+operation_repr(PyObject *self)
+{
+    return PyUnicode_FromFormat("<geotypes accelerated operation %U>",
+                                ((OperationObject *)self)->qualname);
+}
+
+static PyMemberDef operation_members[] = {
+    {"__wrapped__", T_OBJECT, offsetof(OperationObject, fallback), READONLY,
+     "The generated Python method: the fallback, and the signature."},
+    {"__name__", T_OBJECT, offsetof(OperationObject, name), READONLY, NULL},
+    {"__qualname__", T_OBJECT, offsetof(OperationObject, qualname), READONLY, NULL},
+    {"__doc__", T_OBJECT, offsetof(OperationObject, doc), READONLY, NULL},
+    {"__module__", T_OBJECT, offsetof(OperationObject, module), READONLY, NULL},
+    {NULL},
+};
+
+static PyTypeObject MethodType = {
+    PyVarObject_HEAD_INIT(NULL, 0).tp_name = "geotypes._accel.Method",
+    .tp_basicsize = sizeof(OperationObject),
+    .tp_dealloc = operation_dealloc,
+    .tp_vectorcall_offset = offsetof(OperationObject, vectorcall),
+    .tp_call = PyVectorcall_Call,
+    .tp_repr = operation_repr,
+    .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_HAVE_VECTORCALL | Py_TPFLAGS_METHOD_DESCRIPTOR,
+    .tp_members = operation_members,
+    .tp_descr_get = method_get,
+};
+
+static PyTypeObject ClassMethodType = {
+    PyVarObject_HEAD_INIT(NULL, 0).tp_name = "geotypes._accel.ClassMethod",
+    .tp_basicsize = sizeof(OperationObject),
+    .tp_dealloc = operation_dealloc,
+    .tp_vectorcall_offset = offsetof(OperationObject, vectorcall),
+    .tp_call = PyVectorcall_Call,
+    .tp_repr = operation_repr,
+    .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_HAVE_VECTORCALL,
+    .tp_members = operation_members,
+    .tp_descr_get = classmethod_get,
+};
+
+/* The shape of the result of a kernel from its operands' shapes; -2 if they do not fit. */
+static int
+result_shape(OperationObject *op)
+{
+#define SHAPE(i, r, c) (op->ndim[i] == ((c) ? 2 : 1) && op->dims[i][0] == (r) && \
+                        (!(c) || op->dims[i][1] == (c)))
+#define OUT(nd, r, c) (op->out_ndim = (nd), op->out_dims[0] = (r), op->out_dims[1] = (c), 0)
+    int n = op->operands;
+    switch (op->kernel) {
+    case K_NONE:
+        return OUT(0, 0, 0);
+    case K_MATMUL_OTHER_SELF:
+    case K_MATMUL_SELF_OTHER:
+        if (n == 2 && (SHAPE(0, 3, 3) || SHAPE(0, 4, 4)) && SHAPE(1, op->dims[0][0], op->dims[0][0]))
+            return OUT(2, op->dims[0][0], op->dims[0][0]);
+        break;
+    case K_TRANSPOSE:
+        if (n == 1 && SHAPE(0, 3, 3)) return OUT(2, 3, 3);
+        break;
+    case K_STACK_PAIR:
+        if (n == 2 && SHAPE(0, 3, 0) && SHAPE(1, 3, 0)) return OUT(1, 6, 0);
+        break;
+    case K_POWER:
+        if (n == 2 && SHAPE(0, 6, 0) && SHAPE(1, 6, 0)) return OUT(-1, 0, 0);
+        break;
+    case K_ROTATE_VECTOR:
+        if (n == 2 && SHAPE(0, 3, 0) && SHAPE(1, 3, 3)) return OUT(1, 3, 0);
+        break;
+    case K_ROTATE_PAIR:
+        if (n == 2 && SHAPE(0, 6, 0) && SHAPE(1, 3, 3)) return OUT(1, 6, 0);
+        break;
+    case K_POSE_TRANSFORM:
+        if (n == 2 && SHAPE(0, 4, 4) && SHAPE(1, 3, 0)) return OUT(1, 3, 0);
+        break;
+    case K_POSE_TRANSLATE:
+        if (n == 2 && SHAPE(0, 4, 4) && SHAPE(1, 3, 0)) return OUT(2, 4, 4);
+        break;
+    case K_POSE_ROTATE_FRAME:
+    case K_POSE_ROTATE_REFERENCE:
+        if (n == 2 && SHAPE(0, 4, 4) && SHAPE(1, 3, 3)) return OUT(2, 4, 4);
+        break;
+    case K_POSE_INVERSE:
+        if (n == 1 && SHAPE(0, 4, 4)) return OUT(2, 4, 4);
+        break;
+    case K_POSE_FROM_PARTS:
+        if (n == 2 && SHAPE(0, 3, 0) && SHAPE(1, 3, 3)) return OUT(2, 4, 4);
+        break;
+    case K_POSE_POSITION:
+        if (n == 1 && SHAPE(0, 4, 4)) return OUT(1, 3, 0);
+        break;
+    case K_POSE_ORIENTATION:
+        if (n == 1 && SHAPE(0, 4, 4)) return OUT(2, 3, 3);
+        break;
+    case K_TWIST_CHANGE_POINT:
+    case K_WRENCH_CHANGE_POINT:
+        if (n == 2 && SHAPE(0, 6, 0) && SHAPE(1, 3, 0)) return OUT(1, 6, 0);
+        break;
+    case K_VELOCITY_CHANGE_POINT:
+    case K_TORQUE_CHANGE_POINT:
+        if (n == 3 && SHAPE(0, 3, 0) && SHAPE(1, 3, 0) && SHAPE(2, 3, 0)) return OUT(1, 3, 0);
+        break;
+    case K_NEGATE:
+        if (n == 1 && op->ndim[0] == 1 && op->dims[0][0] <= 16) return OUT(1, op->dims[0][0], 0);
+        break;
+    case K_ADD:
+    case K_SUBTRACT:
+        if (n == 2 && op->ndim[0] == 1 && op->dims[0][0] <= 16 &&
+            SHAPE(1, op->dims[0][0], 0))
+            return OUT(1, op->dims[0][0], 0);
+        break;
+    case K_FIRST_HALF:
+    case K_SECOND_HALF:
+        if (n == 1 && SHAPE(0, 6, 0)) return OUT(1, 3, 0);
+        break;
+    }
+    return -2;
+#undef SHAPE
+#undef OUT
+}
+
+static int
+small_int(PyObject *value, long low, long high, const char *what)
+{
+    long number = PyLong_AsLong(value);
+    if (number == -1 && PyErr_Occurred()) {
+        return -1;
+    }
+    if (number < low || number > high) {
+        PyErr_Format(PyExc_ValueError, "geotypes._accel: %s %ld out of range", what, number);
+        return -1;
+    }
+    return (int)number;
+}
+
+PyDoc_STRVAR(operation_doc,
+"operation(fallback, is_classmethod, name, qualname, doc, types, slots, shapes, constraints,\n"
+"          result_type, sources, share, kernel)\n"
+"--\n\n"
+"The compiled method of one row of the rules table. ``types``: the operand classes in\n"
+"operand order; ``slots``: how many names each has; ``shapes``: the shape of each one's\n"
+"numbers (None: no numbers); ``constraints``: (given operand, slot, expected operand, slot)\n"
+"index quadruples; ``sources``: (operand, slot) of each name of the result; ``share``: the\n"
+"operand whose names tuple the result shares, or -1; ``kernel``: a name of KERNELS or None.");
+
+static PyObject *
+make_operation(PyObject *module, PyObject *args)
+{
+    PyObject *fallback, *name, *qualname, *doc, *types, *slots, *shapes, *constraints;
+    PyObject *result_type, *sources, *kernel;
+    int is_classmethod, share;
+    if (!PyArg_ParseTuple(args, "OpUUOO!O!O!O!O!O!iO", &fallback, &is_classmethod, &name,
+                          &qualname, &doc, &PyTuple_Type, &types, &PyTuple_Type, &slots,
+                          &PyTuple_Type, &shapes, &PyTuple_Type, &constraints, &PyType_Type,
+                          &result_type, &PyTuple_Type, &sources, &share, &kernel)) {
+        return NULL;
+    }
+    if (names_offset < 0) {
+        PyErr_SetString(PyExc_RuntimeError, "geotypes._accel: configure() first");
+        return NULL;
+    }
+    Py_ssize_t operands = PyTuple_GET_SIZE(types);
+    if (operands < 1 || operands > MAX_OPERANDS || PyTuple_GET_SIZE(slots) != operands ||
+        PyTuple_GET_SIZE(shapes) != operands || PyTuple_GET_SIZE(constraints) > MAX_CONSTRAINTS ||
+        PyTuple_GET_SIZE(sources) > MAX_SLOTS || share < -1 || share >= operands) {
+        PyErr_SetString(PyExc_ValueError, "geotypes._accel: operation out of bounds");
+        return NULL;
+    }
+    OperationObject *op =
+        PyObject_New(OperationObject, is_classmethod ? &ClassMethodType : &MethodType);
+    if (op == NULL) {
+        return NULL;
+    }
+    op->vectorcall = operation_vectorcall;
+    op->operands = 0;
+    op->result_type = NULL;
+    Py_INCREF(fallback), op->fallback = fallback;
+    Py_INCREF(name), op->name = name;
+    Py_INCREF(qualname), op->qualname = qualname;
+    Py_INCREF(doc), op->doc = doc;
+    op->module = PyUnicode_FromString("geotypes._relations");
+    if (op->module == NULL) {
+        goto error;
+    }
+    for (Py_ssize_t i = 0; i < operands; i++) {
+        PyObject *type = PyTuple_GET_ITEM(types, i);
+        if (!PyType_Check(type)) {
+            PyErr_SetString(PyExc_TypeError, "geotypes._accel: operand types must be classes");
+            goto error;
+        }
+        Py_INCREF(type);
+        op->types[i] = (PyTypeObject *)type;
+        op->operands = (int)i + 1;
+        op->slots[i] = small_int(PyTuple_GET_ITEM(slots, i), 1, MAX_SLOTS, "slot count");
+        if (op->slots[i] < 0) {
+            goto error;
+        }
+        PyObject *shape = PyTuple_GET_ITEM(shapes, i);
+        op->ndim[i] = 0, op->size[i] = 0, op->dims[i][0] = op->dims[i][1] = 0;
+        if (shape != Py_None) {
+            if (!PyTuple_Check(shape) || PyTuple_GET_SIZE(shape) < 1 ||
+                PyTuple_GET_SIZE(shape) > 2) {
+                PyErr_SetString(PyExc_ValueError, "geotypes._accel: a shape has 1 or 2 axes");
+                goto error;
+            }
+            op->ndim[i] = (int)PyTuple_GET_SIZE(shape);
+            op->size[i] = 1;
+            for (int d = 0; d < op->ndim[i]; d++) {
+                int extent = small_int(PyTuple_GET_ITEM(shape, d), 1, 4 * 4, "axis");
+                if (extent < 0) {
+                    goto error;
+                }
+                op->dims[i][d] = extent;
+                op->size[i] *= extent;
+            }
+            if (op->size[i] > 16) {
+                PyErr_SetString(PyExc_ValueError, "geotypes._accel: numbers too large");
+                goto error;
+            }
+        }
+    }
+    op->constraints = (int)PyTuple_GET_SIZE(constraints);
+    for (int k = 0; k < op->constraints; k++) {
+        PyObject *item = PyTuple_GET_ITEM(constraints, k);
+        if (!PyTuple_Check(item) || PyTuple_GET_SIZE(item) != 4) {
+            PyErr_SetString(PyExc_ValueError, "geotypes._accel: a constraint is 4 indexes");
+            goto error;
+        }
+        for (int part = 0; part < 4; part += 2) {
+            int operand = small_int(PyTuple_GET_ITEM(item, part), 0, operands - 1, "operand");
+            if (operand < 0) goto error;
+            int slot = small_int(PyTuple_GET_ITEM(item, part + 1), 0, op->slots[operand] - 1,
+                                 "slot");
+            if (slot < 0) goto error;
+            op->constraint[k][part] = (signed char)operand;
+            op->constraint[k][part + 1] = (signed char)slot;
+        }
+    }
+    op->result_slots = (int)PyTuple_GET_SIZE(sources);
+    for (int k = 0; k < op->result_slots; k++) {
+        PyObject *item = PyTuple_GET_ITEM(sources, k);
+        if (!PyTuple_Check(item) || PyTuple_GET_SIZE(item) != 2) {
+            PyErr_SetString(PyExc_ValueError, "geotypes._accel: a source is 2 indexes");
+            goto error;
+        }
+        int operand = small_int(PyTuple_GET_ITEM(item, 0), 0, operands - 1, "operand");
+        if (operand < 0) goto error;
+        int slot = small_int(PyTuple_GET_ITEM(item, 1), 0, op->slots[operand] - 1, "slot");
+        if (slot < 0) goto error;
+        op->source[k][0] = (signed char)operand;
+        op->source[k][1] = (signed char)slot;
+    }
+    op->share = share;
+    if (share >= 0 && op->slots[share] != op->result_slots) {
+        PyErr_SetString(PyExc_ValueError, "geotypes._accel: shared names of another length");
+        goto error;
+    }
+    Py_INCREF(result_type);
+    op->result_type = (PyTypeObject *)result_type;
+    op->kernel = K_NONE;
+    if (kernel != Py_None) {
+        op->kernel = K_COUNT;
+        for (int k = 0; k < K_COUNT; k++) {
+            if (PyUnicode_Check(kernel) && PyUnicode_CompareWithASCIIString(kernel,
+                                                                           kernel_names[k]) == 0) {
+                op->kernel = k;
+            }
+        }
+        if (op->kernel == K_COUNT) {
+            PyErr_Format(PyExc_ValueError, "geotypes._accel: no kernel %R", kernel);
+            goto error;
+        }
+    }
+    op->view = op->kernel == K_TRANSPOSE || op->kernel == K_POSE_POSITION ||
+               op->kernel == K_POSE_ORIENTATION || op->kernel == K_FIRST_HALF ||
+               op->kernel == K_SECOND_HALF;
+    if (result_shape(op) == -2) {
+        PyErr_Format(PyExc_ValueError, "geotypes._accel: %U: the shapes do not fit kernel %R",
+                     qualname, kernel);
+        goto error;
+    }
+    return (PyObject *)op;
+
+error:
+    Py_DECREF(op);
+    return NULL;
+}
+
+static Py_ssize_t
+member_offset(PyObject *descriptor)
+{
+    if (!Py_IS_TYPE(descriptor, &PyMemberDescr_Type)) {
+        PyErr_SetString(PyExc_TypeError, "geotypes._accel: a __slots__ member is needed");
+        return -1;
+    }
+    PyMemberDef *member = ((PyMemberDescrObject *)descriptor)->d_member;
+    if (member->type != T_OBJECT_EX) {
+        PyErr_SetString(PyExc_TypeError, "geotypes._accel: an object slot is needed");
+        return -1;
+    }
+    return member->offset;
+}
+
+static PyObject *
+configure(PyObject *module, PyObject *args)
+{
+    PyObject *names, *numbers;
+    if (!PyArg_ParseTuple(args, "OO", &names, &numbers)) {
+        return NULL;
+    }
+    Py_ssize_t first = member_offset(names);
+    if (first < 0) return NULL;
+    Py_ssize_t second = member_offset(numbers);
+    if (second < 0) return NULL;
+    names_offset = first;
+    numbers_offset = second;
+    Py_RETURN_NONE;
+}
+
+static PyMethodDef module_methods[] = {
+    {"operation", make_operation, METH_VARARGS, operation_doc},
+    {"configure", configure, METH_VARARGS,
+     "configure(names_slot, numbers_slot)\n--\n\n"
+     "The member descriptors of Relation._names and CoordRelation._numbers."},
+    {NULL},
+};
+
+static struct PyModuleDef module_def = {
+    PyModuleDef_HEAD_INIT,
+    .m_name = "geotypes._accel",
+    .m_doc = "The compiled engine of the single-relation operations (see _relation.py).",
+    .m_size = -1,
+    .m_methods = module_methods,
+};
+
+PyMODINIT_FUNC
+PyInit__accel(void)
+{
+    import_array();
+    if (PyType_Ready(&MethodType) < 0 || PyType_Ready(&ClassMethodType) < 0) {
+        return NULL;
+    }
+    PyObject *module = PyModule_Create(&module_def);
+    if (module == NULL) {
+        return NULL;
+    }
+    PyObject *kernels = PyTuple_New(K_COUNT);
+    if (kernels == NULL) {
+        Py_DECREF(module);
+        return NULL;
+    }
+    for (int k = 0; k < K_COUNT; k++) {
+        PyObject *name = PyUnicode_FromString(kernel_names[k]);
+        if (name == NULL) {
+            Py_DECREF(kernels);
+            Py_DECREF(module);
+            return NULL;
+        }
+        PyTuple_SET_ITEM(kernels, k, name);
+    }
+    if (PyModule_AddObject(module, "KERNELS", kernels) < 0) {
+        Py_DECREF(kernels);
+        Py_DECREF(module);
+        return NULL;
+    }
+    return module;
+}

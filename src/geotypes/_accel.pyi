@@ -1,0 +1,23 @@
+# The compiled engine of the single-relation operations (_accel.c; see _relation).
+
+from collections.abc import Callable
+
+KERNELS: tuple[str, ...]
+
+def configure(names_slot: object, numbers_slot: object, /) -> None: ...
+def operation(
+    fallback: Callable[..., object],
+    is_classmethod: bool,
+    name: str,
+    qualname: str,
+    doc: str,
+    types: tuple[type, ...],
+    slots: tuple[int, ...],
+    shapes: tuple[tuple[int, ...] | None, ...],
+    constraints: tuple[tuple[int, int, int, int], ...],
+    result_type: type,
+    sources: tuple[tuple[int, int], ...],
+    share: int,
+    kernel: str | None,
+    /,
+) -> object: ...
