@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import shlex
+import shutil
 import subprocess
 import sys
 import sysconfig
@@ -50,6 +51,12 @@ def compile_accelerator(root: Path, out_dir: Path) -> Path:
 class AcceleratorBuildHook(BuildHookInterface):  # type: ignore[type-arg]
     """Compile ``geotypes._accel`` for the wheel (or in place for an editable install)."""
 
+    temporary: Path | None = None
+
+    def finalize(self, version: str, build_data: dict[str, Any], artifact_path: str) -> None:
+        if self.temporary is not None:  # the wheel holds the extension now
+            shutil.rmtree(self.temporary, ignore_errors=True)
+
     def initialize(self, version: str, build_data: dict[str, Any]) -> None:
         if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
             self.app.display_info("geotypes: GEOTYPES_PURE_PYTHON is set: no accelerator")
@@ -59,7 +66,10 @@ class AcceleratorBuildHook(BuildHookInterface):  # type: ignore[type-arg]
             return
         root = Path(self.root)
         editable = version == "editable"
-        out_dir = root / SOURCE.parent if editable else Path(tempfile.mkdtemp(prefix="geotypes-"))
+        if editable:
+            out_dir = root / SOURCE.parent
+        else:
+            out_dir = self.temporary = Path(tempfile.mkdtemp(prefix="geotypes-accel-"))
         try:
             target = compile_accelerator(root, out_dir)
         except (ImportError, OSError, subprocess.CalledProcessError) as error:

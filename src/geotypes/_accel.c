@@ -80,6 +80,7 @@ typedef struct {
     PyObject *qualname;
     PyObject *doc;
     PyObject *module;
+    PyObject *params; /* the operands' parameter names, for keyword calls */
     int operands;
     PyTypeObject *types[MAX_OPERANDS];
     Py_ssize_t slots[MAX_OPERANDS];    /* the number of names of each operand */
@@ -372,19 +373,44 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
 {
     OperationObject *op = (OperationObject *)callable;
     Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
+    PyObject *const *args_in = args;
     PyObject *names[MAX_OPERANDS];
     double x[MAX_OPERANDS][16];
     double out[16];
     double scalar = 0.0;
 
-    if (kwnames != NULL || nargs != op->operands) {
+    PyObject *ordered[MAX_OPERANDS];
+    if (kwnames != NULL) { /* operands by keyword: put them in operand order */
+        Py_ssize_t keywords = PyTuple_GET_SIZE(kwnames);
+        if (nargs + keywords != op->operands) {
+            goto fallback;
+        }
+        for (int i = 0; i < op->operands; i++) {
+            ordered[i] = i < nargs ? args[i] : NULL;
+        }
+        for (Py_ssize_t k = 0; k < keywords; k++) {
+            PyObject *key = PyTuple_GET_ITEM(kwnames, k);
+            int found = -1;
+            for (int i = (int)nargs; i < op->operands && found < 0; i++) {
+                if (same_name(key, PyTuple_GET_ITEM(op->params, i)) == 1) {
+                    found = i;
+                }
+            }
+            if (found < 0 || ordered[found] != NULL) {
+                goto fallback; /* Python raises the TypeError */
+            }
+            ordered[found] = args[nargs + k];
+        }
+        args_in = ordered;
+    }
+    else if (nargs != op->operands) {
         goto fallback;
     }
     for (int i = 0; i < op->operands; i++) {
-        if (Py_TYPE(args[i]) != op->types[i]) {
+        if (Py_TYPE(args_in[i]) != op->types[i]) {
             goto fallback;
         }
-        names[i] = SLOT(args[i], names_offset);
+        names[i] = SLOT(args_in[i], names_offset);
         if (names[i] == NULL || !PyTuple_CheckExact(names[i]) ||
             PyTuple_GET_SIZE(names[i]) != op->slots[i]) {
             goto fallback;
@@ -399,7 +425,7 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
     }
     if (op->kernel != K_NONE) {
         for (int i = 0; i < op->operands; i++) {
-            if (!load(SLOT(args[i], numbers_offset), op, i, op->view ? NULL : x[i])) {
+            if (!load(SLOT(args_in[i], numbers_offset), op, i, op->view ? NULL : x[i])) {
                 goto fallback;
             }
         }
@@ -432,7 +458,7 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
     }
     PyObject *numbers = NULL;
     if (op->view) {
-        numbers = view_of(op, SLOT(args[0], numbers_offset));
+        numbers = view_of(op, SLOT(args_in[0], numbers_offset));
         if (numbers == NULL) {
             Py_DECREF(result_names);
             return NULL;
@@ -473,6 +499,7 @@ operation_dealloc(PyObject *self)
     Py_XDECREF(op->qualname);
     Py_XDECREF(op->doc);
     Py_XDECREF(op->module);
+    Py_XDECREF(op->params);
     for (int i = 0; i < op->operands; i++) {
         Py_XDECREF(op->types[i]);
     }
@@ -635,11 +662,12 @@ small_int(PyObject *value, long low, long high, const char *what)
 }
 
 PyDoc_STRVAR(operation_doc,
-"operation(fallback, is_classmethod, name, qualname, doc, types, slots, shapes, constraints,\n"
-"          result_type, sources, share, kernel)\n"
+"operation(fallback, is_classmethod, name, qualname, doc, types, params, slots, shapes,\n"
+"          constraints, result_type, sources, share, kernel)\n"
 "--\n\n"
 "The compiled method of one row of the rules table. ``types``: the operand classes in\n"
-"operand order; ``slots``: how many names each has; ``shapes``: the shape of each one's\n"
+"operand order; ``params``: their parameter names (keyword calls); ``slots``: how many\n"
+"names each has; ``shapes``: the shape of each one's\n"
 "numbers (None: no numbers); ``constraints``: (given operand, slot, expected operand, slot)\n"
 "index quadruples; ``sources``: (operand, slot) of each name of the result; ``share``: the\n"
 "operand whose names tuple the result shares, or -1; ``kernel``: a name of KERNELS or None.");
@@ -647,11 +675,12 @@ PyDoc_STRVAR(operation_doc,
 static PyObject *
 make_operation(PyObject *module, PyObject *args)
 {
-    PyObject *fallback, *name, *qualname, *doc, *types, *slots, *shapes, *constraints;
+    PyObject *fallback, *name, *qualname, *doc, *types, *params, *slots, *shapes, *constraints;
     PyObject *result_type, *sources, *kernel;
     int is_classmethod, share;
-    if (!PyArg_ParseTuple(args, "OpUUOO!O!O!O!O!O!iO", &fallback, &is_classmethod, &name,
-                          &qualname, &doc, &PyTuple_Type, &types, &PyTuple_Type, &slots,
+    if (!PyArg_ParseTuple(args, "OpUUOO!O!O!O!O!O!O!iO", &fallback, &is_classmethod, &name,
+                          &qualname, &doc, &PyTuple_Type, &types, &PyTuple_Type, &params,
+                          &PyTuple_Type, &slots,
                           &PyTuple_Type, &shapes, &PyTuple_Type, &constraints, &PyType_Type,
                           &result_type, &PyTuple_Type, &sources, &share, &kernel)) {
         return NULL;
@@ -662,6 +691,7 @@ make_operation(PyObject *module, PyObject *args)
     }
     Py_ssize_t operands = PyTuple_GET_SIZE(types);
     if (operands < 1 || operands > MAX_OPERANDS || PyTuple_GET_SIZE(slots) != operands ||
+        PyTuple_GET_SIZE(params) != operands ||
         PyTuple_GET_SIZE(shapes) != operands || PyTuple_GET_SIZE(constraints) > MAX_CONSTRAINTS ||
         PyTuple_GET_SIZE(sources) > MAX_SLOTS || share < -1 || share >= operands) {
         PyErr_SetString(PyExc_ValueError, "geotypes._accel: operation out of bounds");
@@ -679,6 +709,7 @@ make_operation(PyObject *module, PyObject *args)
     Py_INCREF(name), op->name = name;
     Py_INCREF(qualname), op->qualname = qualname;
     Py_INCREF(doc), op->doc = doc;
+    Py_INCREF(params), op->params = params;
     op->module = PyUnicode_FromString("geotypes._relations");
     if (op->module == NULL) {
         goto error;

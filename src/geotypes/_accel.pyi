@@ -12,6 +12,7 @@ def operation(
     qualname: str,
     doc: str,
     types: tuple[type, ...],
+    params: tuple[str, ...],
     slots: tuple[int, ...],
     shapes: tuple[tuple[int, ...] | None, ...],
     constraints: tuple[tuple[int, int, int, int], ...],

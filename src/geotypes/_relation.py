@@ -841,6 +841,7 @@ def _accelerate(
         op.label,
         _operation_doc(op),
         tuple(classes[kind] for kind in kinds),
+        operands,
         tuple(len(row.slots) for row in rows),
         shapes,
         constraints,
