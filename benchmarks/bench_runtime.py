@@ -13,7 +13,9 @@ prints markdown tables, every time measured in one run on the same arrays:
 3. building a batch of 1e6 poses from an array (validation included) against
    composing them;
 
-then the targets of issue 12. Times are CPU time of this process
+then the targets of issue 12, each met or not. The header says which path ran:
+the compiled accelerator (``geotypes.accelerated``) or the pure-Python runtime
+(``GEOTYPES_PURE_PYTHON=1``, or the accelerator not built). Times are CPU time of this process
 (``time.process_time``), so that other jobs on a shared machine count less; each
 pair of times is measured interleaved (the loops alternate, the best of 7 rounds
 of each is kept), so that what remains slows both alike. Ratios are what to read.
@@ -32,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+import geotypes
 from geotypes import (
     AngularVelocityCoord,
     ForceCoord,
@@ -469,7 +472,8 @@ def main() -> None:
     args = parser.parse_args()
     budget = 0.1 if args.quick else 0.4
     rng = np.random.default_rng(0)
-    print(f"numpy {np.__version__}; {blas()}\n")
+    path = "compiled accelerator" if geotypes.accelerated else "pure Python"
+    print(f"geotypes runtime: {path}; numpy {np.__version__}; {blas()}\n")
 
     print(
         "| single-relation operation | geotypes | fastest numpy | ratio | typical numpy | ratio |"
@@ -478,10 +482,14 @@ def main() -> None:
     worst = ("", 0.0)
     single = data(1, rng)
     compose_single = 0.0
-    for label, ours, fastest, typical, what in single_cases(single):
+    over: list[str] = []  # the operations above 1.5x their fastest twin
+    cases = single_cases(single)
+    for label, ours, fastest, typical, what in cases:
         functions = [ours, fastest] + ([typical] if typical else [])
         times = per_call(functions, budget)
         ratio = times[0] / times[1]
+        if ratio > 1.5:
+            over.append(f"{label} {ratio:.2f}x")
         if label == "PoseCoord.compose":
             compose_single = times[0] / times[2]
         elif ratio > worst[1]:
@@ -502,8 +510,17 @@ def main() -> None:
         times = per_call([ours, theirs], budget)
         print(f"| {label} | {fmt(times[0])} | {fmt(times[1])} | {times[0] / times[1]:.2f}x |")
 
+    met = len(cases) - len(over)
+    verdicts = [
+        f"- single pose compose / (a @ b)             = {compose_single:.2f}x (<= 1.0x): "
+        + ("met" if compose_single <= 1.0 else "NOT met"),
+        f"- worst other single operation / fastest    = {worst[1]:.2f}x ({worst[0]}; <= 1.5x): "
+        + f"{met} of {len(cases)} operations within 1.5x"
+        + (f"; NOT met by {', '.join(over)}" if over else ": met"),
+    ]
     if args.single:
-        print(f"\nsingle pose compose / (a @ b) = {compose_single:.2f}x; worst other: {worst}")
+        print("\ntargets (issue 12), single relations:")
+        print("\n".join(verdicts))
         return
     libraries = [name for name in LIBRARIES if importlib.util.find_spec(name)]
     print()
@@ -543,11 +560,17 @@ def main() -> None:
     copies = peak_copies(n, rng)
     print()
     print("targets (issue 12):")
-    print(f"- build 1e6 poses / compose them            = {build / compose:.2f}x (<= 3x)")
-    print(f"- single pose compose / (a @ b)             = {compose_single:.2f}x (<= 1.0x)")
-    print(f"- worst other single operation / fastest    = {worst[1]:.2f}x ({worst[0]}; <= 1.5x)")
+    ratio = build / compose
+    print(
+        f"- build 1e6 poses / compose them            = {ratio:.2f}x (<= 3x): "
+        + ("met" if ratio <= 3.0 else "NOT met")
+    )
+    print("\n".join(verdicts))
     inverse = ratios[("inverse", 1_000)]
-    print(f"- batched inverse at 1e3 / numpy            = {inverse:.2f}x (<= 1.2x)")
+    print(
+        f"- batched inverse at 1e3 / numpy            = {inverse:.2f}x (<= 1.2x): "
+        + ("met" if inverse <= 1.2 else "NOT met")
+    )
     print(f"- compose of 1e6 poses / np.matmul          = {ratios[('compose', n)]:.2f}x")
     print(f"  peak allocation of that compose           = {copies:.2f} copies of the data")
 
