@@ -93,6 +93,8 @@ typedef struct {
     int result_slots;
     signed char source[MAX_SLOTS][2];           /* operand, slot of each name of the result */
     int share;                                   /* an operand whose names the result shares, or -1 */
+    PyObject *memo_in[MAX_OPERANDS];            /* the last operands' names tuples that passed */
+    PyObject *memo_out;                          /* and the names tuple of their result */
     int kernel;
     int view;                                    /* the result's numbers are a view of the subject's */
     int out_ndim;                                /* -1: a float; 0: no numbers */
@@ -416,7 +418,13 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
             goto fallback;
         }
     }
-    for (int k = 0; k < op->constraints; k++) {
+    /* The verdict and the result's names are a function of the operands' names tuples (immutable,
+     * held by the memo so that their identity is not reused): the last ones are remembered. */
+    int remembered = op->memo_out != NULL;
+    for (int i = 0; i < op->operands && remembered; i++) {
+        remembered = names[i] == op->memo_in[i];
+    }
+    for (int k = 0; k < op->constraints && !remembered; k++) {
         const signed char *c = op->constraint[k];
         if (same_name(PyTuple_GET_ITEM(names[c[0]], c[1]), PyTuple_GET_ITEM(names[c[2]], c[3])) !=
             1) {
@@ -441,7 +449,11 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
     }
 
     PyObject *result_names;
-    if (op->share >= 0) {
+    if (remembered) {
+        result_names = op->memo_out;
+        Py_INCREF(result_names);
+    }
+    else if (op->share >= 0) {
         result_names = names[op->share];
         Py_INCREF(result_names);
     }
@@ -455,6 +467,20 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
             Py_INCREF(name);
             PyTuple_SET_ITEM(result_names, k, name);
         }
+    }
+    if (!remembered) {
+        PyObject *old_in[MAX_OPERANDS], *old_out = op->memo_out;
+        for (int i = 0; i < op->operands; i++) {
+            old_in[i] = op->memo_in[i];
+            Py_INCREF(names[i]);
+            op->memo_in[i] = names[i];
+        }
+        Py_INCREF(result_names);
+        op->memo_out = result_names;
+        for (int i = 0; i < op->operands; i++) {
+            Py_XDECREF(old_in[i]);
+        }
+        Py_XDECREF(old_out);
     }
     PyObject *numbers = NULL;
     if (op->view) {
@@ -502,7 +528,9 @@ operation_dealloc(PyObject *self)
     Py_XDECREF(op->params);
     for (int i = 0; i < op->operands; i++) {
         Py_XDECREF(op->types[i]);
+        Py_XDECREF(op->memo_in[i]);
     }
+    Py_XDECREF(op->memo_out);
     Py_XDECREF(op->result_type);
     Py_TYPE(self)->tp_free(self);
 }
@@ -705,6 +733,10 @@ make_operation(PyObject *module, PyObject *args)
     op->vectorcall = operation_vectorcall;
     op->operands = 0;
     op->result_type = NULL;
+    op->memo_out = NULL;
+    for (int i = 0; i < MAX_OPERANDS; i++) {
+        op->memo_in[i] = NULL;
+    }
     Py_INCREF(fallback), op->fallback = fallback;
     Py_INCREF(name), op->name = name;
     Py_INCREF(qualname), op->qualname = qualname;

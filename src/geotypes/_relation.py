@@ -14,6 +14,12 @@ Python source (as ``dataclasses`` does) so that a call costs a few attribute
 reads and comparisons on top of the kernel; results of valid operands are built
 without validating their numbers again.
 
+Where the optional compiled accelerator ``geotypes._accel`` is built (and
+``GEOTYPES_PURE_PYTHON`` is not set), each operation it can run is installed as
+an engine driven by the same row (kinds, constraint slot pairs, result slots,
+kernel), with the generated method as its fallback for every call off the happy
+path, so messages and errors stay the generated method's: see ``_accel.c``.
+
 A coordinate relation may hold a *batch*: one set of names and numbers with
 leading axes, e.g. shape (N, 4, 4) for N poses. The names are checked once per
 operation, whatever the batch; the kernels broadcast like numpy. ``len``,

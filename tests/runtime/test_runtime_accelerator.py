@@ -297,3 +297,25 @@ def test_the_methods_keep_their_names_docs_and_signatures() -> None:
         bound = getattr(cls(op.owner), op.name)
         params = list(inspect.signature(bound).parameters)
         assert params == ([] if op.classmethod else ["self"]) + [p.name for p in op.params]
+
+
+@needs_accelerator
+@pytest.mark.parametrize("op", [op for op in ACCELERATED if op.constraints], ids=op_id)
+def test_the_memo_of_the_last_names_never_hides_a_broken_constraint(op: rules.Operation) -> None:
+    """The compiled path remembers the last operands' names tuples that passed (by identity)."""
+    world = World(5)
+    good = operands(op, valid_names(op), world)
+    first, again = both(op, good)[0], both(op, good)[0]
+    assert first.names == again.names if not isinstance(first, float) else first == again
+    for index in range(len(op.constraints)):
+        names = broken_names(op, index)
+        assert names is not None
+        bad = operands(op, names, world)
+        for position in range(len(bad)):  # one operand of the remembered call swapped for a bad one
+            mixed = [*good[:position], bad[position], *good[position + 1 :]]
+            fast, slow = both(op, mixed)
+            assert_same_result(op, fast, slow, scale_of(mixed))
+        fast, slow = both(op, bad)
+        assert isinstance(slow, SemanticError)
+        assert_same_result(op, fast, slow, 1.0)
+        assert_same_result(op, both(op, good)[0], first, scale_of(good))
