@@ -465,6 +465,15 @@ def blas() -> str:
     return text
 
 
+def _memo_switch() -> Callable[[bool], object] | None:
+    """The accelerator's switch of its names memo (None for the pure-Python runtime)."""
+    if not geotypes.accelerated:
+        return None
+    from geotypes import _accel
+
+    return _accel.set_memo
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="shorter timing loops")
@@ -475,14 +484,17 @@ def main() -> None:
     path = "compiled accelerator" if geotypes.accelerated else "pure Python"
     print(f"geotypes runtime: {path}; numpy {np.__version__}; {blas()}\n")
 
+    memo = _memo_switch()
     print(
-        "| single-relation operation | geotypes | fastest numpy | ratio | typical numpy | ratio |"
+        "| single-relation operation | geotypes | fastest numpy | ratio | typical numpy | ratio "
+        "| geotypes, memo off | ratio to fastest |"
     )
-    print("|---|---:|---:|---:|---:|---:|")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
     worst = ("", 0.0)
     single = data(1, rng)
     compose_single = 0.0
     over: list[str] = []  # the operations above 1.5x their fastest twin
+    over_without_memo: list[str] = []
     cases = single_cases(single)
     for label, ours, fastest, typical, what in cases:
         functions = [ours, fastest] + ([typical] if typical else [])
@@ -497,6 +509,17 @@ def main() -> None:
         cells = [fmt(times[0]), fmt(times[1]), f"{ratio:.2f}x"]
         if typical:
             cells += [f"{fmt(times[2])} ({what})", f"{times[0] / times[2]:.2f}x"]
+        else:
+            cells += ["—", "—"]
+        if memo is not None:  # the same pair again, every call comparing the names
+            memo(False)
+            try:
+                plain = per_call([ours, fastest], budget)
+            finally:
+                memo(True)
+            if plain[0] / plain[1] > 1.5:
+                over_without_memo.append(f"{label} {plain[0] / plain[1]:.2f}x")
+            cells += [fmt(plain[0]), f"{plain[0] / plain[1]:.2f}x"]
         else:
             cells += ["—", "—"]
         print(f"| {label} | {' | '.join(cells)} |")
@@ -518,6 +541,12 @@ def main() -> None:
         + f"{met} of {len(cases)} operations within 1.5x"
         + (f"; NOT met by {', '.join(over)}" if over else ": met"),
     ]
+    if memo is not None:
+        verdicts.append(
+            "  with the names memo off (new operands every call): "
+            + f"{len(cases) - len(over_without_memo)} of {len(cases)} within 1.5x"
+            + (f"; above: {', '.join(over_without_memo)}" if over_without_memo else "")
+        )
     if args.single:
         print("\ntargets (issue 12), single relations:")
         print("\n".join(verdicts))

@@ -67,6 +67,9 @@ static const char *const kernel_names[K_COUNT] = {
 };
 
 /* Slot offsets of Relation._names and CoordRelation._numbers (set by configure). */
+/* Whether operations remember their last names (set_memo: the benchmark measures both). */
+static int memo_enabled = 1;
+
 static Py_ssize_t names_offset = -1;
 static Py_ssize_t numbers_offset = -1;
 
@@ -420,7 +423,7 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
     }
     /* The verdict and the result's names are a function of the operands' names tuples (immutable,
      * held by the memo so that their identity is not reused): the last ones are remembered. */
-    int remembered = op->memo_out != NULL;
+    int remembered = memo_enabled && op->memo_out != NULL;
     for (int i = 0; i < op->operands && remembered; i++) {
         remembered = names[i] == op->memo_in[i];
     }
@@ -881,7 +884,24 @@ configure(PyObject *module, PyObject *args)
     Py_RETURN_NONE;
 }
 
+static PyObject *
+set_memo(PyObject *module, PyObject *enabled)
+{
+    int flag = PyObject_IsTrue(enabled);
+    if (flag < 0) {
+        return NULL;
+    }
+    PyObject *previous = memo_enabled ? Py_True : Py_False;
+    memo_enabled = flag;
+    Py_INCREF(previous);
+    return previous;
+}
+
 static PyMethodDef module_methods[] = {
+    {"set_memo", set_memo, METH_O,
+     "set_memo(enabled, /)\n--\n\n"
+     "Whether operations reuse the verdict and result names of their last operands' names\n"
+     "(default True); returns the previous setting. For measuring what the memo saves."},
     {"operation", make_operation, METH_VARARGS, operation_doc},
     {"configure", configure, METH_VARARGS,
      "configure(names_slot, numbers_slot)\n--\n\n"

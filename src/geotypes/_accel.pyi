@@ -4,6 +4,7 @@ from collections.abc import Callable
 
 KERNELS: tuple[str, ...]
 
+def set_memo(enabled: bool, /) -> bool: ...
 def configure(names_slot: object, numbers_slot: object, /) -> None: ...
 def operation(
     fallback: Callable[..., object],

@@ -319,3 +319,22 @@ def test_the_memo_of_the_last_names_never_hides_a_broken_constraint(op: rules.Op
         assert isinstance(slow, SemanticError)
         assert_same_result(op, fast, slow, 1.0)
         assert_same_result(op, both(op, good)[0], first, scale_of(good))
+
+
+@needs_accelerator
+def test_with_the_memo_off_every_call_checks_its_names() -> None:
+    from geotypes import _accel
+
+    op = rules.OPERATIONS[("PoseCoord", "compose")]
+    good = operands(op, valid_names(op), World(6))
+    assert _accel.set_memo(False) is True
+    try:
+        first = both(op, good)[0]
+        names = broken_names(op, 0)
+        assert names is not None
+        fast, slow = both(op, operands(op, names, World(6)))
+        assert isinstance(slow, SemanticError)
+        assert_same_result(op, fast, slow, 1.0)
+        assert both(op, good)[0] == first
+    finally:
+        assert _accel.set_memo(True) is False
