@@ -126,7 +126,7 @@ same_name(PyObject *a, PyObject *b)
 static inline int
 load(PyObject *object, const OperationObject *op, int index, double *x)
 {
-    if (object == NULL || !PyArray_Check(object)) {
+    if (object == NULL || !PyArray_CheckExact(object)) {
         return 0;
     }
     PyArrayObject *array = (PyArrayObject *)object;
@@ -564,6 +564,20 @@ operation_repr(PyObject *self)
                                 ((OperationObject *)self)->qualname);
 }
 
+/* Pickled by reference, as functions are: the qualified name in geotypes._relations. */
+static PyObject *
+operation_reduce(PyObject *self, PyObject *unused)
+{
+    PyObject *qualname = ((OperationObject *)self)->qualname;
+    Py_INCREF(qualname);
+    return qualname;
+}
+
+static PyMethodDef operation_methods[] = {
+    {"__reduce__", operation_reduce, METH_NOARGS, NULL},
+    {NULL},
+};
+
 static PyMemberDef operation_members[] = {
     {"__wrapped__", T_OBJECT, offsetof(OperationObject, fallback), READONLY,
      "The generated Python method: the fallback, and the signature."},
@@ -583,6 +597,7 @@ static PyTypeObject MethodType = {
     .tp_repr = operation_repr,
     .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_HAVE_VECTORCALL | Py_TPFLAGS_METHOD_DESCRIPTOR,
     .tp_members = operation_members,
+    .tp_methods = operation_methods,
     .tp_descr_get = method_get,
 };
 
@@ -595,6 +610,7 @@ static PyTypeObject ClassMethodType = {
     .tp_repr = operation_repr,
     .tp_flags = Py_TPFLAGS_DEFAULT | Py_TPFLAGS_HAVE_VECTORCALL,
     .tp_members = operation_members,
+    .tp_methods = operation_methods,
     .tp_descr_get = classmethod_get,
 };
 

@@ -10,6 +10,7 @@ Python path ends it: same exception, same message, same code.
 
 from __future__ import annotations
 
+import copy
 import importlib.util
 import inspect
 import os
@@ -338,3 +339,10 @@ def test_with_the_memo_off_every_call_checks_its_names() -> None:
         assert both(op, good)[0] == first
     finally:
         assert _accel.set_memo(True) is False
+
+
+@pytest.mark.parametrize("op", ALL_OPERATIONS, ids=op_id)
+def test_the_methods_pickle_and_copy_by_reference(op: rules.Operation) -> None:
+    method = getattr(cls(op.owner), op.name)
+    for loaded in (pickle.loads(pickle.dumps(method)), copy.copy(method), copy.deepcopy(method)):
+        assert loaded == method
