@@ -809,6 +809,8 @@ def _accelerable(op: rules.Operation, kernels: tuple[str, ...]) -> bool:
         return result is not None and not result.coordinate
     if op.kernel not in kernels:
         return False
+    if not all(rules.RELATIONS[op.operand_kind(o)].coordinate for o in op.operands):
+        return False  # a kernel needs every operand's numbers
     return (op.result.kind == "float") == (op.kernel == "power")
 
 

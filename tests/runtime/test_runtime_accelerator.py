@@ -96,7 +96,7 @@ def test_pure_python_switch_installs_the_generated_methods() -> None:
 
 @needs_accelerator
 def test_the_accelerator_runs_every_operation_it_has_a_kernel_for() -> None:
-    from geotypes import _accel  # type: ignore[attr-defined]
+    from geotypes import _accel
 
     missing = [
         op.label
