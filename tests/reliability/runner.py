@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib.util
 import os
+import re
 import subprocess
 import sys
 import traceback
@@ -76,6 +77,11 @@ def crash_of(returncode: int, stdout: str, stderr: str) -> str | None:
     return None
 
 
+#: mypy 1.x's note pointing at a callee's definition in the stubs (no line number
+#: there): a reference beside an error reported on the program's own line.
+DEFINED_HERE = re.compile(r'^[^:]+\.pyi: note: ".+" of ".+" defined here$')
+
+
 def parse(stdout: str) -> tuple[dict[Path, list[Diagnostic]], list[str]]:
     """Diagnostics per file, and any output line that is not a diagnostic."""
     found: dict[Path, list[Diagnostic]] = {}
@@ -83,7 +89,8 @@ def parse(stdout: str) -> tuple[dict[Path, list[Diagnostic]], list[str]]:
     for text in stdout.splitlines():
         match = OUTPUT.match(text)
         if match is None:
-            strange.append(text)
+            if not DEFINED_HERE.match(text):
+                strange.append(text)
             continue
         found.setdefault(Path(match["path"]).resolve(), []).append(
             Diagnostic(int(match["line"]), match["severity"], match["message"], match["code"])
