@@ -43,15 +43,10 @@ from mypy.nodes import (
     FUNC_NO_INFO,
     Context,
     Decorator,
-    DictExpr,
     Expression,
     FuncDef,
-    ListExpr,
     OverloadedFuncDef,
-    SetExpr,
-    StarExpr,
     SymbolNode,
-    TupleExpr,
     TypeInfo,
 )
 from mypy.options import Options
@@ -93,6 +88,7 @@ from geotypes.rules import (
 )
 from geotypes_mypy._arguments import star2_item, star_item
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
+from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
 from geotypes_mypy._names import Names, literal_of, names_of
 from geotypes_mypy._operations import PACKAGE
 from geotypes_mypy._typevars import is_name, names_differ, variable_of
@@ -124,35 +120,6 @@ def _items(typ: Type) -> list[Type]:
     if isinstance(proper, UnionType):
         return [item for member in proper.items for item in _items(member)]
     return [proper]
-
-
-#: The containers whose elements the check reads (display or variable), by kind.
-_MAPPING = "typing.Mapping"
-_ITERABLE = "typing.Iterable"
-#: The collections a variable's elements are read from (an Iterable alone may be a
-#: generator: neither the plugin nor the runtime consumes it).
-_COLLECTIONS = ("typing.Sequence", "typing.AbstractSet", _MAPPING)
-
-
-def _supertype_args(instance: Instance, fullname: str) -> tuple[Type, ...] | None:
-    base = next((b for b in instance.type.mro if b.fullname == fullname), None)
-    if base is None:
-        return None
-    return tuple(map_instance_to_supertype(instance, base).args)
-
-
-def held_types(typ: Instance | TupleType) -> tuple[str, tuple[Type, ...]] | None:
-    """What a container annotation holds: ``("value", (V,))`` for a mapping,
-    ``("element", (X,))`` for another iterable, ``(0, (X, Y))`` for a fixed tuple."""
-    if isinstance(typ, TupleType):
-        return "tuple", tuple(typ.items)
-    values = _supertype_args(typ, _MAPPING)
-    if values is not None and len(values) == 2:
-        return "value", (values[1],)
-    elements = _supertype_args(typ, _ITERABLE)
-    if elements is not None and len(elements) == 1:
-        return "element", elements
-    return None
 
 
 def _relation_items(typ: Type, depth: int = 1) -> Iterator[Instance]:
@@ -210,19 +177,6 @@ def label_of(node: SymbolNode | None, fullname: str) -> str:
         info = node.info
         return f"{info.fullname[len(info.module_name) + 1 :]}.{node.name}"
     return fullname.rpartition(".")[2]
-
-
-Relations = tuple[tuple[str, Instance], ...]
-
-
-@dataclass(frozen=True)
-class Holder:
-    """Relations a parameter holds one level down: ``kind`` is ``"element"`` (a
-    collection's), ``"value"`` (a mapping's) or ``"tuple"`` (a fixed tuple's, one
-    entry of ``items`` per position; else one entry)."""
-
-    kind: str
-    items: tuple[Relations, ...]
 
 
 @dataclass(frozen=True)
@@ -519,14 +473,14 @@ class _Call:
         if self.relation(formal.relations, actual, CallRef("argument", name, None), at):
             return
         for holder in formal.holders:
-            elements = _elements(holder, actual, at, self.ctx)
-            if elements is None:
+            held = elements(holder, actual, at, self.ctx)
+            if held is None:
                 continue
-            if isinstance(elements, str):
-                what = None if elements is _SPLAT else elements
+            if isinstance(held, str):
+                what = None if held is SPLAT else held
                 self.unchecked(format_elements_unchecked(self.plan.label, name, what), at)
                 return
-            for nth, (relations, element, typ, where) in enumerate(elements):
+            for nth, (relations, element, typ, where) in enumerate(held):
                 ref = CallRef("argument", name, None, element, nth)
                 self.relation(relations, typ, ref, where)
             return
@@ -568,74 +522,6 @@ CONSTRAINED_NOTE = (
     "hint: {names} is a union, and {name} takes one of its constraints at a time; make "
     "the caller generic over {name} too, or narrow the name first (if name == ...)"
 )
-
-#: What ``_elements`` says of a display with a splat (``[a, *rest]``).
-_SPLAT = "*"
-
-#: One element a holder's argument gives: the relations allowed there, the element
-#: (``"element"``, ``"value"`` or a position), its type and where to report it.
-Element = tuple[Relations, str | int, Type, Context]
-
-
-def _elements(
-    holder: Holder, actual: Type, expr: Expression, ctx: FunctionContext | MethodContext
-) -> list[Element] | str | None:
-    """The elements of an argument as the holder reads them: from a display, a tuple
-    or a collection's element type; a string (what the argument is, or ``_SPLAT``) if
-    they cannot be read (a generator, an iterable alone); None if the argument is not
-    of this kind."""
-    proper = get_proper_type(actual)
-    if isinstance(proper, AnyType):
-        return None
-    if holder.kind == "tuple":
-        if isinstance(proper, TupleType) and len(proper.items) == len(holder.items):
-            return [
-                (r, i, t, expr)
-                for i, (r, t) in enumerate(zip(holder.items, proper.items, strict=True))
-            ]
-        return None
-    (relations,) = holder.items
-    element: str = holder.kind
-    display = _display_items(expr, holder.kind)
-    if display is not None:
-        found: list[Element] = []
-        for item in display:
-            typ = _type_of(item, ctx)
-            if item is None or typ is None:
-                return _SPLAT
-            found.append((relations, element, typ, item))
-        return found
-    if isinstance(proper, TupleType) and holder.kind == "element":
-        return [(relations, element, t, expr) for t in proper.items]
-    if not isinstance(proper, Instance):
-        return None
-    held = held_types(proper)
-    if held is None or (held[0] == "value") != (holder.kind == "value"):
-        return None
-    if not any(_supertype_args(proper, name) is not None for name in _COLLECTIONS):
-        return f"{proper.type.name}"
-    return [(relations, element, held[1][0], expr)]
-
-
-def _display_items(expr: Expression, kind: str) -> list[Expression | None] | None:
-    """The items of a list, tuple or set display (the values of a dict display); None
-    for a splat (``*xs``, ``**mapping``)."""
-    if kind == "element" and isinstance(expr, (ListExpr, TupleExpr, SetExpr)):
-        return [None if isinstance(item, StarExpr) else item for item in expr.items]
-    if kind == "value" and isinstance(expr, DictExpr):
-        return [None if key is None else value for key, value in expr.items]
-    return None
-
-
-def _type_of(item: Expression | None, ctx: FunctionContext | MethodContext) -> Type | None:
-    """The type mypy inferred for an item of a display (None: a splat)."""
-    if item is None:
-        return None
-    if isinstance(ctx.api, TypeChecker):
-        found = ctx.api.lookup_type_or_none(item)
-        if found is not None:
-            return found
-    return AnyType(TypeOfAny.special_form)
 
 
 def _relation_views(actual: Type, relations: Relations) -> Iterator[tuple[str, tuple[Type, ...]]]:
