@@ -59,6 +59,7 @@ from mypy.plugin import (
     MethodSigContext,
     Plugin,
 )
+from mypy.subtypes import is_subtype
 from mypy.typeops import get_all_type_vars
 from mypy.types import (
     AnyType,
@@ -612,7 +613,9 @@ def _inverses(
         yield formal, ctx.args[formal.index][0], mapped.copy_modified(args=args)
 
 
-def overloaded_call(plans: list[Plan], ctx: FunctionContext | MethodContext) -> Type:
+def overloaded_call(
+    plans: list[Plan], others: list[CallableType], ctx: FunctionContext | MethodContext
+) -> Type:
     """A call of an overloaded function whose items of this shape are ``plans``: the
     first item the names fit gives the result; if none fits, the first is reported
     (as mypy reports the first plausible item when none matches).
@@ -620,7 +623,11 @@ def overloaded_call(plans: list[Plan], ctx: FunctionContext | MethodContext) -> 
     mypy tries the items one by one and takes the first that reports no error; each
     is loosened, so this hook, called for each, decides for all alike.
     """
-    fits = [(plan, call) for plan in plans if not (call := _quiet(plan, ctx)).broken]
+    fits = [
+        (plan, call)
+        for plan in plans
+        if not (call := _quiet(plan, ctx)).broken and _accepts(plan.loosened(), ctx)
+    ]
     if fits:
         plan, call = fits[0]
         if call.unknown and len(fits) > 1:
@@ -632,7 +639,30 @@ def overloaded_call(plans: list[Plan], ctx: FunctionContext | MethodContext) -> 
         for variable, bound in call.bindings.items():
             env[variable] = bound.names.type
         return expand_type(plan.signature.ret_type, env)
+    if any(_accepts(other, ctx) for other in others):
+        return ctx.default_return_type  # an item without relations takes the call
     return checked_call(plans[0], ctx)
+
+
+def _ambiguous(current: Plan, plans: list[Plan], ctx: FunctionContext | MethodContext) -> bool:
+    """Names unknown statically let this item and another fit: they choose no item
+    (``Any``, as mypy says of an ``Any`` argument that fits several items)."""
+    call = _quiet(current, ctx)
+    if call.broken or not call.unknown:
+        return False
+    return any(
+        not _quiet(plan, ctx).broken and _accepts(plan.loosened(), ctx)
+        for plan in plans
+        if plan is not current
+    )
+
+
+def _accepts(signature: CallableType, ctx: FunctionContext | MethodContext) -> bool:
+    """mypy would accept the call's arguments for this item (their types, plainly)."""
+    for formal, actuals in zip(signature.arg_types, ctx.arg_types, strict=False):
+        if any(not is_subtype(actual, formal) for actual in actuals):
+            return False
+    return True
 
 
 def _quiet(plan: Plan, ctx: FunctionContext | MethodContext) -> _Call:
@@ -690,7 +720,9 @@ class UserFunctions:
         self.decisions: dict[str, tuple[object, str | None]] = {}
         #: per call: the plan of each signature mypy checks it against (an overload's
         #: items), by the item's definition
-        self.plans: dict[int, tuple[Context, list[tuple[object, Plan | None]]]] = {}
+        self.plans: dict[
+            int, tuple[Context, list[tuple[object, Plan | CallableType, CallableType]]]
+        ] = {}
         # the hooks depend on the label only (the plan is made at each call)
         self.signature_hooks: dict[
             str, Callable[[FunctionSigContext | MethodSigContext], CallableType]
@@ -767,27 +799,38 @@ class UserFunctions:
                 entry is None
                 or entry[0] is not ctx.context
                 or definition is None
-                or any(seen is definition for seen, _ in entry[1])
+                or any(seen is definition for seen, _, _ in entry[1])
             ):
                 entry = self.plans[id(ctx.context)] = (ctx.context, [])
-            entry[1].append((definition, plan))
-            return signature if plan is None else plan.loosened()
+            checked = signature if plan is None else plan.loosened()
+            entry[1].append((definition, signature if plan is None else plan, checked))
+            return checked
 
         return self.guard(loosen, _default_signature, label)
 
-    def _plans(self, ctx: FunctionContext | MethodContext) -> list[Plan]:
-        """The plans of the call whose parameters are the callee's mypy checks now."""
+    def _plans(
+        self, ctx: FunctionContext | MethodContext
+    ) -> tuple[list[Plan], list[CallableType], Plan | CallableType | None]:
+        """The plans of the call whose parameters are those of the callee mypy checks
+        now, the items of that shape without relations (an overload's others), and the
+        item mypy checks now if it can be told (by its return type, the very object)."""
         entry = self.plans.get(id(ctx.context))
         if entry is None or entry[0] is not ctx.context:
-            return []
+            return [], [], None
         names = list(ctx.callee_arg_names)
-        return [
-            plan
-            for _, plan in entry[1]
-            if plan is not None
-            and list(plan.signature.arg_names) == names
-            and len(plan.signature.arg_types) == len(ctx.arg_types)
-        ]
+        plans: list[Plan] = []
+        others: list[CallableType] = []
+        current: Plan | CallableType | None = None
+        for _, item, checked in entry[1]:
+            if list(checked.arg_names) != names or len(checked.arg_types) != len(ctx.arg_types):
+                continue
+            if isinstance(item, Plan):
+                plans.append(item)
+            else:
+                others.append(item)
+            if checked.ret_type is ctx.default_return_type and current is None:
+                current = item
+        return plans, others, current
 
     def result_hook(
         self, fullname: str
@@ -803,13 +846,19 @@ class UserFunctions:
     def _result_hook(self, label: str) -> Callable[[FunctionContext | MethodContext], Type]:
 
         def check(ctx: FunctionContext | MethodContext) -> Type:
-            plans = self._plans(ctx)
-            if len(plans) > 1:
-                return overloaded_call(plans, ctx)
+            plans, others, current = self._plans(ctx)
+            if isinstance(current, Plan):
+                if len(plans) > 1 and _ambiguous(current, plans, ctx):
+                    return AnyType(TypeOfAny.special_form)
+                return checked_call(current, ctx)  # the item mypy checks now: its verdict
+            if current is not None:
+                return ctx.default_return_type  # an item without relations
+            if len(plans) > 1 or (plans and others):
+                return overloaded_call(plans, others, ctx)
             return checked_call(plans[0], ctx) if plans else ctx.default_return_type
 
         def fallback(ctx: FunctionContext | MethodContext) -> Type:
-            plans = self._plans(ctx)
+            plans, _, _ = self._plans(ctx)
             return unbound_result(plans[0], ctx) if plans else ctx.default_return_type
 
         return self.guard(check, fallback, label)

@@ -1,15 +1,17 @@
-"""Overloaded user functions: the item the names fit is chosen, slot by slot.
+"""Overloaded user functions: each item mypy tries is checked slot by slot.
 
-mypy tries an overloaded function's items in order; each is loosened as a plain
-user function is, and the plugin accepts the first item whose equalities hold
-for the names of the call (its result is the call's type). If no item of the
-call's shape fits, the first is reported, in the usual words (as mypy reports
-the first plausible item when none matches). Names not known statically that
-fit several items choose none: the call is ``Any``, as mypy says of an ``Any``
-argument. At run time ``@geotypes.checked``
-decorates the implementation and checks its own annotations: an implementation
-annotated with relations checks what they say; one annotated ``object`` checks
-nothing (those mistakes are static only).
+mypy tries an overloaded function's items in order and takes the first that
+reports no error; each item with relations is loosened as a plain user function
+is, and the plugin checks the call against the item being tried, so the first
+item the names fit is chosen (its result is the call's type), and an item
+without relations (``x: object``) takes what the others refuse. If no item fits,
+the first item of the call's shape is reported in the usual words (as mypy
+reports the first plausible item when none matches). Names not known statically
+that fit several items choose none: the call is ``Any``, as mypy says of an
+``Any`` argument. At run time ``@geotypes.checked`` decorates the implementation
+and checks its own annotations: an implementation annotated with relations
+checks what they say; one annotated ``object`` checks nothing (those mistakes
+are static only).
 """
 
 from typing import Literal, TypeVar, overload
@@ -81,3 +83,21 @@ def static_no_item_fits_the_first_is_reported() -> None:
 def static_unknown_names(name: str) -> None:
     # N: Revealed type is "Any"
     reveal_type(side(PositionCoord(name, name, "base", "base", "base", [1.0, 0.0, 0.0])))
+
+
+@overload
+def describe(x: PositionCoord[Literal["l"], Literal["l"], Base, Base, Base]) -> Literal["left"]: ...
+@overload
+def describe(x: object) -> str: ...
+@geotypes.checked
+def describe(x: object) -> str:
+    return "left" if getattr(x, "point", None) == "l" else "something"
+
+
+def correct_an_item_without_relations_takes_the_rest() -> None:
+    # N: Revealed type is "Literal['left']"
+    reveal_type(describe(LEFT))
+    # N: Revealed type is "str"
+    reveal_type(describe(E_F))
+    # N: Revealed type is "str"
+    reveal_type(describe(3))
