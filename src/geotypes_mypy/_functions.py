@@ -620,8 +620,10 @@ def overloaded_call(
     first item the names fit gives the result; if none fits, the first is reported
     (as mypy reports the first plausible item when none matches).
 
-    mypy tries the items one by one and takes the first that reports no error; each
-    is loosened, so this hook, called for each, decides for all alike.
+    mypy tries the items one by one and takes the first that reports no error; the
+    result hook tells the item it tries by its return type (the very object) and
+    checks that one; this is the fallback where it cannot (an item generic in other
+    type variables), deciding for every item alike.
     """
     fits = [
         (plan, call)
