@@ -476,7 +476,15 @@ def super_call(op: Operation, ctx: FunctionContext) -> Type:
     receiver = scope.active_self_type() if scope is not None else None
     if not isinstance(receiver, Instance):
         return ctx.default_return_type
-    method_ctx = MethodContext(
+    method_ctx = as_method_call(ctx, receiver)
+    drop_generic_arg_errors(op, method_ctx)
+    return operation_result(op, method_ctx)
+
+
+def as_method_call(ctx: FunctionContext, receiver: ProperType) -> MethodContext:
+    """A call mypy checks as a function's (``super().compose(x)``, a stored operation),
+    as the method call on ``receiver`` that it is."""
+    return MethodContext(
         type=receiver,
         arg_types=ctx.arg_types,
         arg_kinds=ctx.arg_kinds,
@@ -487,13 +495,12 @@ def super_call(op: Operation, ctx: FunctionContext) -> Type:
         context=ctx.context,
         api=ctx.api,
     )
-    _drop_generic_arg_errors(op, method_ctx)
-    return operation_result(op, method_ctx)
 
 
-def _drop_generic_arg_errors(op: Operation, ctx: MethodContext) -> None:
-    """mypy's ``[arg-type]`` at the relation arguments of a ``super()`` call (see _withdraw)."""
-    relation_params = {param.name for param in op.relation_params}
+def drop_generic_arg_errors(op: Operation, ctx: MethodContext) -> None:
+    """mypy's ``[arg-type]`` at the relation arguments (and a subject passed as one) of a
+    call the plugin checks as an operation without a method hook (see _withdraw)."""
+    relation_params = {param.name for param in op.relation_params} | {"self"}
     site = CallSite(op, ctx)
     places = [expr for name, expr in site.exprs.items() if name in relation_params]
     withdraw(ctx.api, places, ARG_TYPE)

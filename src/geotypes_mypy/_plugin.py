@@ -223,7 +223,7 @@ class GeotypesPlugin(Plugin):
     def _of_call(self, op: Operation, ctx: FunctionContext) -> Type:
         if is_super_call(ctx):
             return super_call(op, ctx)
-        return stored_operation(self._relation_of, ctx)
+        return stored_operation(self._operation, ctx)
 
     def _is_variable(self, fullname: str) -> bool:
         """A local name, or a module's variable: a call of it may be a stored operation."""
@@ -356,7 +356,7 @@ class GeotypesPlugin(Plugin):
         self._operations: dict[str, Operation | None] = {}
         self._variables: dict[str, bool] = {}
         self._stored_hook = _guarded(
-            functools.partial(stored_operation, self._relation_of),
+            functools.partial(stored_operation, self._operation),
             _default_return,
             "a stored operation",
         )

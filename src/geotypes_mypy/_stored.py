@@ -15,22 +15,21 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from mypy.errorcodes import ARG_TYPE, MISC
+from mypy.errorcodes import MISC
 from mypy.nodes import (
     FUNC_NO_INFO,
     CallExpr,
-    Context,
     Decorator,
     FuncDef,
     RefExpr,
     SuperExpr,
     Var,
 )
-from mypy.plugin import FunctionContext, MethodContext
+from mypy.plugin import FunctionContext
 from mypy.types import AnyType, CallableType, Overloaded, Type, TypeOfAny, get_proper_type
 
-from geotypes.rules import OPERATIONS, Operation
-from geotypes_mypy._operations import operation_result
+from geotypes.rules import Operation
+from geotypes_mypy._operations import as_method_call, drop_generic_arg_errors, operation_result
 from geotypes_mypy._withdraw import withdraw
 
 
@@ -40,8 +39,9 @@ def is_super_call(ctx: FunctionContext) -> bool:
     return isinstance(call, CallExpr) and isinstance(call.callee, SuperExpr)
 
 
-def stored_operation(relation_of: Callable[[str], str | None], ctx: FunctionContext) -> Type:
-    """The function hook of a call through a variable: an operation's check, or mypy's."""
+def stored_operation(operation: Callable[[str], Operation | None], ctx: FunctionContext) -> Type:
+    """The function hook of a call through a variable: an operation's check, or mypy's.
+    ``operation`` is the plugin's look-up of a method's fully qualified name."""
     call = ctx.context
     if not isinstance(call, CallExpr):
         return ctx.default_return_type
@@ -50,25 +50,14 @@ def stored_operation(relation_of: Callable[[str], str | None], ctx: FunctionCont
         callee = callee.items[0]
     if not isinstance(callee, CallableType):
         return ctx.default_return_type
-    op = _operation_of(callee, relation_of)
+    op = _operation_of(callee, operation)
     if op is None:
         return ctx.default_return_type
     unbound = bool(callee.arg_names) and callee.arg_names[0] == "self"
     if not (op.classmethod or unbound):  # a bound method: mypy's own check speaks
         return ctx.default_return_type
-    method_ctx = MethodContext(
-        type=AnyType(TypeOfAny.special_form),
-        arg_types=ctx.arg_types,
-        arg_kinds=ctx.arg_kinds,
-        callee_arg_names=ctx.callee_arg_names,
-        arg_names=ctx.arg_names,
-        default_return_type=ctx.default_return_type,
-        args=ctx.args,
-        context=ctx.context,
-        api=ctx.api,
-    )
-    places: list[Context] = [arg for group in ctx.args for arg in group]
-    withdraw(ctx.api, places, ARG_TYPE)
+    method_ctx = as_method_call(ctx, AnyType(TypeOfAny.special_form))
+    drop_generic_arg_errors(op, method_ctx)
     withdraw(ctx.api, [call], MISC, "Cannot infer")
     return operation_result(op, method_ctx)
 
@@ -84,7 +73,7 @@ def _declared_type(call: CallExpr, ctx: FunctionContext) -> Type | None:
 
 
 def _operation_of(
-    callee: CallableType, relation_of: Callable[[str], str | None]
+    callee: CallableType, operation: Callable[[str], Operation | None]
 ) -> Operation | None:
     """The table's operation a callable is: the method it was defined as, in the class
     it was defined in (an inherited operation names the relation it comes from)."""
@@ -93,7 +82,4 @@ def _operation_of(
         definition = definition.func
     if not isinstance(definition, FuncDef) or definition.info is FUNC_NO_INFO:
         return None
-    relation = relation_of(definition.info.fullname)
-    if relation is None:
-        return None
-    return OPERATIONS.get((relation, definition.name))
+    return operation(f"{definition.info.fullname}.{definition.name}")

@@ -379,22 +379,19 @@ class LiteralProgram(Builder):
             callee = f"{row.owner}.{row.name}"
             if shape == "unbound":
                 shape = "method"
-        elif shape == "unbound":
+        elif shape == "unbound" or (shape == "stored" and self.operations % 2):
+            # (every other stored method is read from the class: an unbound operation)
             callee = f"{row.owner}.{row.name}"
             args = [refs["self"], *positional]
         else:
             callee = f"{refs['self']}.{row.name}"
-        if shape == "stored" and row.subject is not None and self.operations % 2:
-            # every other stored method is read from the class: an unbound operation
-            callee = f"{row.owner}.{row.name}"
-            args = [refs["self"], *positional]
         if shape == "stored":
+            bound = row.subject is not None and callee == f"{refs['self']}.{row.name}"
             stored = self.fresh("method_")
-            callee_is_unbound = callee == f"{row.owner}.{row.name}"
             self.emit(f"{stored} = {callee}")
             callee = stored
             kind_error = any(message.code == "geo-kind" for message in line.static)
-            if row.subject is not None and (not callee_is_unbound or (row.forms and kind_error)):
+            if bound or (row.subject is not None and row.forms and kind_error):
                 # a stored bound method: its subject's names are fixed in its signature, and
                 # mypy's own check speaks: arg-type, or call-overload for an overloaded
                 # method (integrate has one overload per form); so does a stored unbound
