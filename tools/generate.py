@@ -22,8 +22,8 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from geotypes import _errors, rules  # noqa: E402  (needs the sys.path line above)
 from geotypes._conventions import EULER_AXES, EULER_KINDS  # noqa: E402
-from geotypes._plan import KINDS  # noqa: E402
 from geotypes._relations import REPRESENTATIONS, Representation  # noqa: E402
+from geotypes.graph._plan import KINDS  # noqa: E402
 
 STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
@@ -447,7 +447,7 @@ def stub_graph_query(method: str, relation: rules.Relation) -> list[str]:
 
 
 def stub_graph() -> list[str]:
-    """GraphWarning and RelationGraph (geotypes._graph), queries typed from the table."""
+    """GraphWarning and RelationGraph (geotypes.graph._store), queries typed from the table."""
     lines = [
         "class GraphWarning(UserWarning):",
         '    """A relation closed a cycle (geo-graph-cycle): kept, with its residual."""',

@@ -23,12 +23,11 @@ from typing import TYPE_CHECKING
 from typing import Literal as Lit
 
 from geotypes._errors import SemanticError as SemanticError
-from geotypes._graph_errors import GraphWarning as GraphWarning
+from geotypes.graph._errors import GraphWarning as GraphWarning
 from geotypes.rules import RELATIONS as _RELATIONS
 
 if TYPE_CHECKING:
     from geotypes._checked import checked as checked
-    from geotypes._graph import RelationGraph as RelationGraph
     from geotypes._relations import AngularVelocity as AngularVelocity
     from geotypes._relations import AngularVelocityCoord as AngularVelocityCoord
     from geotypes._relations import Force as Force
@@ -51,6 +50,7 @@ if TYPE_CHECKING:
     from geotypes._validate import ROTATION_TOLERANCE as ROTATION_TOLERANCE
     from geotypes._validate import get_rotation_tolerance as get_rotation_tolerance
     from geotypes._validate import rotation_tolerance as rotation_tolerance
+    from geotypes.graph._store import RelationGraph as RelationGraph
 
 __all__ = [
     "ROTATION_TOLERANCE",
@@ -92,7 +92,7 @@ _LAZY = {
     **dict.fromkeys(_VALIDATE, "geotypes._validate"),
     "checked": "geotypes._checked",
     "accelerated": "geotypes._relation",  # whether the compiled accelerator runs (a bool)
-    "RelationGraph": "geotypes._graph",
+    "RelationGraph": "geotypes.graph._store",
     **{
         name: "geotypes._relations"
         for name in __all__

@@ -17,7 +17,7 @@ from mypy.nodes import ARG_STAR, ARG_STAR2
 from mypy.plugin import MethodContext
 from mypy.types import Instance, Type, get_proper_type
 
-from geotypes._plan import KINDS
+from geotypes.graph._plan import KINDS
 from geotypes.rules import RELATIONS, Relation
 from geotypes_mypy._construct import constructed
 

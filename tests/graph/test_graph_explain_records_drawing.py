@@ -294,7 +294,7 @@ def test_docs_graph_is_the_contract() -> None:
 
 
 def test_the_planner_imports_only_the_standard_library() -> None:
-    code = "import sys, geotypes._plan; print('numpy' in sys.modules)"
+    code = "import sys, geotypes.graph._plan; print('numpy' in sys.modules)"
     done = subprocess.run(
         [sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=60
     )
@@ -311,7 +311,7 @@ def test_explain_computes_each_step_once() -> None:
 def test_a_plan_run_in_a_loop_equals_the_compiled_one(
     kind: str, names: tuple[str, ...], monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    from geotypes import _graph
+    from geotypes.graph import _store as _graph
 
     compiled = np.asarray(getattr(_cell(), kind)(*names))
     monkeypatch.setattr(_graph, "LONG_PLAN", 0)

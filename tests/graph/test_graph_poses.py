@@ -91,7 +91,7 @@ def test_batches_run_one_call_per_step(chain) -> None:
 
 
 def test_a_long_chain_runs_in_a_loop_with_the_same_numbers() -> None:
-    from geotypes._graph import LONG_PLAN
+    from geotypes.graph._store import LONG_PLAN
 
     rng = np.random.default_rng(4)
     graph = RelationGraph()

@@ -5,7 +5,7 @@ of ``rules.OPERATIONS`` (by ``(owner, name)``) applied to stored relations or to
 earlier steps. Every step is checked against the table's constraints while it
 is planned and its result names are the table's result slots, so a plan is a
 chain of operations the runtime (and mypy) accept by construction. The numeric
-graph (``_graph``) executes plans; the same plans describe semantic graphs.
+graph (``_store``) executes plans; the same plans describe semantic graphs.
 
 Search: positions, orientations and poses are paths over points, orientation
 frames and frames; velocities and twists are paths over bodies; forces, torques
@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 from typing import NamedTuple
 
 from geotypes import rules
-from geotypes._graph_errors import (
+from geotypes.graph._errors import (
     GraphAttachmentError,
     GraphDisconnectedError,
     GraphError,

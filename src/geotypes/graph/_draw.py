@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any
 
 from geotypes import rules
-from geotypes._plan import RIGID, Index, Plan, Rel
+from geotypes.graph._plan import RIGID, Index, Plan, Rel
 
 __all__ = ["Drawing", "RenderError", "draw_dot", "draw_mermaid", "draw_text", "render_file"]
 

@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from geotypes import rules
-from geotypes._plan import RIGID, Plan, Rel, describe
+from geotypes.graph._plan import RIGID, Plan, Rel, describe
 
 __all__ = ["explain_code"]
 

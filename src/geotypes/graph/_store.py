@@ -21,9 +21,11 @@ from typing import Any
 
 import numpy as np
 
-from geotypes import _plan, _relations, rules
-from geotypes._graph_draw import draw_dot, draw_mermaid, draw_text, render_file
-from geotypes._graph_errors import (
+from geotypes import _relations, rules
+from geotypes._relation import CoordRelation, Relation
+from geotypes.graph import _plan
+from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
+from geotypes.graph._errors import (
     GraphAttachmentError,
     GraphCycleError,
     GraphDisconnectedError,
@@ -37,8 +39,7 @@ from geotypes._graph_errors import (
     GraphUnknownError,
     GraphWarning,
 )
-from geotypes._plan import RIGID, Index, Plan, Planner, Rel, describe
-from geotypes._relation import CoordRelation, Relation
+from geotypes.graph._plan import RIGID, Index, Plan, Planner, Rel, describe
 
 __all__ = ["Diagnostic", "GraphWarning", "RelationGraph"]
 
@@ -516,7 +517,7 @@ class RelationGraph:
 
     def explain(self, kind: str, *names: str, **named: str) -> str:
         """The derivation of a query as geotypes code that type-checks and runs."""
-        from geotypes._graph_explain import explain_code
+        from geotypes.graph._explain import explain_code
 
         plan = self.plan(kind, *names, **named)
         return explain_code(plan, kind, self._entries)
@@ -568,7 +569,7 @@ class RelationGraph:
     def _drawing(
         self, highlight: Sequence[str] | None = None, refused: Iterable[Relation] = ()
     ) -> Any:
-        from geotypes._graph_draw import Drawing
+        from geotypes.graph._draw import Drawing
 
         plan = None
         if highlight:
