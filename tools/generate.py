@@ -402,6 +402,33 @@ def stub_functions() -> list[str]:
     ]
 
 
+def stub_frame() -> list[str]:
+    """Frame (geotypes._frame): typed ``Frame[N, B]`` from its literal names."""
+    name, body = literal_var("point"), literal_var("body")
+    return [
+        '_FrameName = TypeVar("_FrameName", bound=str)',
+        '_FrameBody = TypeVar("_FrameBody", bound=str)',
+        "class Frame(Generic[_FrameName, _FrameBody]):",
+        '    """A frame: point and orientation frame ``name``, fixed to ``body``."""',
+        "    @overload",
+        f"    def __init__(self: Frame[{name}, {name}], name: {name}, body: None = None)"
+        " -> None: ...",
+        "    @overload",
+        f"    def __init__(self: Frame[{name}, {body}], name: {name}, body: {body}) -> None: ...",
+        "    @overload",
+        "    def __init__(self: Frame[Any, Any], name: str, body: str | None = None) -> None: ...  "
+        "# type: ignore[overload-cannot-match]",
+        "    @property",
+        "    def name(self) -> _FrameName:",
+        '        """The frame\'s point and orientation frame."""',
+        "    @property",
+        "    def body(self) -> _FrameBody:",
+        '        """The body the frame is fixed to."""',
+        "    def __eq__(self, other: object) -> bool: ...",
+        "    def __hash__(self) -> int: ...",
+    ]
+
+
 def stub_semantic_error() -> list[str]:
     """SemanticError, with the signature of ``geotypes._errors.SemanticError``."""
     cls = _errors.SemanticError
@@ -541,6 +568,7 @@ def render_stub() -> str:
             "Lit",
             "ROTATION_TOLERANCE",
             "SemanticError",
+            "Frame",
             *(r.name for r in classes),
             *(any_names_alias(r.name) for r in classes),
             *functions,
@@ -595,6 +623,9 @@ def render_stub() -> str:
         "",
         "",
         *stub_semantic_error(),
+        "",
+        "",
+        *stub_frame(),
     ]
     graph = ["", "", "from collections.abc import Iterable, Mapping, Sequence", "", ""]
     graph += stub_graph()

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 from typing import Literal as Lit
 
 from geotypes._errors import SemanticError as SemanticError
+from geotypes._frame import Frame as Frame
 from geotypes.graph._errors import GraphWarning as GraphWarning
 from geotypes.rules import RELATIONS as _RELATIONS
 
@@ -58,6 +59,7 @@ __all__ = [
     "AngularVelocityCoord",
     "Force",
     "ForceCoord",
+    "Frame",
     "GraphWarning",
     "LinearVelocity",
     "LinearVelocityCoord",
@@ -101,6 +103,7 @@ _LAZY = {
             *_VALIDATE,
             "Lit",
             "SemanticError",
+            "Frame",
             "GraphWarning",
             "RelationGraph",
             "checked",

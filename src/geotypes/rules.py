@@ -22,6 +22,7 @@ from typing import Final, NamedTuple
 
 __all__ = [
     "CODES",
+    "FRAME_FIELDS",
     "NAME",
     "OPERATIONS",
     "RELATIONS",
@@ -42,6 +43,7 @@ __all__ = [
     "format_call_violation",
     "format_elements_unchecked",
     "format_form_error",
+    "format_frame_name_error",
     "format_kind_error",
     "format_name_error",
     "format_unchecked",
@@ -1158,6 +1160,16 @@ def _article(word: str) -> str:
 def format_name_error(relation: str, slot: Slot, got: str) -> str:
     """The message for a name that is not a non-empty string."""
     return NAME_ERROR.format(operation=relation, slot=SLOT_LABELS[slot], got=got)
+
+
+#: The fields of a ``Frame`` (third edition): its name (a point and an orientation frame)
+#: and its body, in messages.
+FRAME_FIELDS: Final[dict[str, str]] = {"name": "name", "body": "body"}
+
+
+def format_frame_name_error(field: str, got: str) -> str:
+    """The message for a ``Frame`` whose name or body is not a non-empty string."""
+    return NAME_ERROR.format(operation="Frame", slot=FRAME_FIELDS[field], got=got)
 
 
 def format_unchecked(

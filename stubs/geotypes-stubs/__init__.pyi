@@ -39,6 +39,7 @@ __all__ = [
     "AnyWrenchCoord",
     "Force",
     "ForceCoord",
+    "Frame",
     "GraphWarning",
     "LinearVelocity",
     "LinearVelocityCoord",
@@ -135,6 +136,26 @@ class SemanticError(ValueError):
     expected: str | None
     given: str | None
     def __init__(self, message: str, *, code: str, operation: str, expected: str | None = None, given: str | None = None) -> None: ...
+
+
+_FrameName = TypeVar("_FrameName", bound=str)
+_FrameBody = TypeVar("_FrameBody", bound=str)
+class Frame(Generic[_FrameName, _FrameBody]):
+    """A frame: point and orientation frame ``name``, fixed to ``body``."""
+    @overload
+    def __init__(self: Frame[_LitPoint, _LitPoint], name: _LitPoint, body: None = None) -> None: ...
+    @overload
+    def __init__(self: Frame[_LitPoint, _LitBody], name: _LitPoint, body: _LitBody) -> None: ...
+    @overload
+    def __init__(self: Frame[Any, Any], name: str, body: str | None = None) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def name(self) -> _FrameName:
+        """The frame's point and orientation frame."""
+    @property
+    def body(self) -> _FrameBody:
+        """The body the frame is fixed to."""
+    def __eq__(self, other: object) -> bool: ...
+    def __hash__(self) -> int: ...
 
 class Position(Generic[_Point, _Body, _RefPoint, _RefBody]):
     """Position of point|body w.r.t. ref_point|ref_body."""
