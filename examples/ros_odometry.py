@@ -4,7 +4,7 @@ The script plays a differential-drive robot's driver: it publishes
 ``nav_msgs/Odometry`` on ``/odom`` and the same pose on ``/tf`` (odom ->
 base_link), plus a static laser mount on ``/tf_static``, into a ROS 2 bag
 (mcap) in a temporary directory; no ROS install is needed (rosbags' message
-classes, ``pip install 'geotypes[ros]'``). Reading it back:
+classes, ``pip install 'geotypes-rigid[ros]'``). Reading it back:
 
 - each Odometry message is a ``PoseCoord`` of base_link w.r.t. odom (in odom)
   and a ``TwistCoord`` of base_link w.r.t. odom *expressed in base_link*

@@ -201,7 +201,7 @@ def pyright_errors(tmp_path_factory: pytest.TempPathFactory) -> dict[str, set[in
     generated stubs (as its ``stubPath``), so an installed copy cannot shadow them.
     """
     if BASEDPYRIGHT is None:
-        pytest.skip("basedpyright is not installed (pip install geotypes[test])")
+        pytest.skip("basedpyright is not installed (pip install 'geotypes-rigid[test]')")
     directory = tmp_path_factory.mktemp("pyright_examples")
     for path in EXAMPLES:
         shutil.copy(path, directory / path.name)

@@ -1,7 +1,7 @@
 """Draw the robot-cell example's relation graph to ``docs/robot_cell.svg`` (README picture).
 
 ``python tools/draw_robot_cell.py`` renders it with Graphviz (``pip install
-'geotypes[graph]'`` and the Graphviz binary); the SVG starts with a comment holding
+'geotypes-rigid[graph]'`` and the Graphviz binary); the SVG starts with a comment holding
 the SHA-256 of the DOT text it was drawn from, so ``tests/graph`` checks that the
 picture is up to date without Graphviz (``--check`` does the same here).
 """

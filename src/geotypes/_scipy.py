@@ -6,7 +6,7 @@ frame's axes in the reference frame. Crossing over by the matrix leaves no
 quaternion order (scipy's ``as_quat()`` is xyzw) or Euler case (scipy's
 "xyz" is extrinsic, "XYZ" intrinsic) to get wrong. A Rotation holding N (or
 N x M) rotations gives a batch, and a batch gives one Rotation holding them all.
-scipy is an optional extra: ``pip install 'geotypes[scipy]'``.
+scipy is an optional extra: ``pip install 'geotypes-rigid[scipy]'``.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from numpy.typing import NDArray
 
 __all__ = ["matrix_of_rotation", "rotation_from_matrix"]
 
-_INSTALL = "pip install 'geotypes[scipy]'"
+_INSTALL = "pip install 'geotypes-rigid[scipy]'"
 
 
 def _rotation_class() -> Any:

@@ -59,5 +59,5 @@ def test_urdf_and_ros_messages_work_without_scipy_or_rosbags() -> None:
     assert done.returncode == 0, done.stderr
     lines = done.stdout.splitlines()
     assert lines[0] == "0.5"
-    assert lines[1] == "reading bags needs rosbags: pip install 'geotypes[ros]'"
-    assert lines[2] == "scipy rotations need scipy: pip install 'geotypes[scipy]'"
+    assert lines[1] == "reading bags needs rosbags: pip install 'geotypes-rigid[ros]'"
+    assert lines[2] == "scipy rotations need scipy: pip install 'geotypes-rigid[scipy]'"

@@ -36,7 +36,7 @@ def in_ci() -> bool:
 
 def missing(what: str, package: str) -> None:
     """Skip (fail in CI) for want of a tool."""
-    message = f"{what} is not installed (pip install {package}; it is in geotypes[test])"
+    message = f"{what} is not installed (pip install {package}; it is in geotypes-rigid[test])"
     if in_ci():
         pytest.fail(message)
     pytest.skip(message)

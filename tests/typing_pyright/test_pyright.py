@@ -16,7 +16,8 @@ from .cases import Case, write_cases
 from .runner import BASEDPYRIGHT, run_pyright
 
 pytestmark = pytest.mark.skipif(
-    BASEDPYRIGHT is None, reason="basedpyright is not installed (pip install geotypes[test])"
+    BASEDPYRIGHT is None,
+    reason="basedpyright is not installed (pip install 'geotypes-rigid[test]')",
 )
 
 #: Rules under which an argument of the wrong names is reported.

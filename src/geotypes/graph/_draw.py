@@ -284,7 +284,7 @@ def draw_mermaid(drawing: Drawing) -> str:
 
 _INSTALL = (
     "RelationGraph.render needs the graphviz Python package and the Graphviz binary "
-    "(`pip install 'geotypes[graph]'` and `apt-get install graphviz` or `brew install "
+    "(`pip install 'geotypes-rigid[graph]'` and `apt-get install graphviz` or `brew install "
     "graphviz`); without them, to_dot() gives the DOT text to render elsewhere"
 )
 

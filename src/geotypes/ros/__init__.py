@@ -15,7 +15,7 @@ A tf frame ``F`` is body ``F`` with point ``F`` and orientation frame ``F``;
 quaternions are the messages' ``x, y, z, w`` fields (scalar last); stamps are
 integer nanoseconds. Bags (``read_tf``, ``read_odometry``, ``read_wrenches``,
 ``write_bag``) and ``message_classes`` (rosbags' classes, no ROS install) need
-``rosbags``: ``pip install 'geotypes[ros]'``.
+``rosbags``: ``pip install 'geotypes-rigid[ros]'``.
 """
 
 from __future__ import annotations

@@ -6,7 +6,7 @@ static ones and the latest dynamic ones. ``read_odometry`` and ``read_wrenches``
 read a topic of ``nav_msgs/Odometry`` or ``geometry_msgs/WrenchStamped`` as batches.
 Stamps are the messages' ``header.stamp`` in integer nanoseconds. Any bag
 ``rosbags.highlevel.AnyReader`` opens works: ROS 2 (sqlite3 or mcap) or ROS 1.
-Install with ``pip install 'geotypes[ros]'``.
+Install with ``pip install 'geotypes-rigid[ros]'``.
 """
 
 from __future__ import annotations
@@ -89,7 +89,7 @@ class TfRecord:
         return graph
 
 
-_INSTALL = "pip install 'geotypes[ros]'"
+_INSTALL = "pip install 'geotypes-rigid[ros]'"
 
 
 def message_classes(store: str = "ros2_humble") -> Any:
@@ -156,7 +156,7 @@ def _messages(
         from rosbags.highlevel import AnyReader
         from rosbags.typesys import Stores, get_typestore
     except ImportError:
-        raise ImportError("reading bags needs rosbags: pip install 'geotypes[ros]'") from None
+        raise ImportError("reading bags needs rosbags: pip install 'geotypes-rigid[ros]'") from None
     with AnyReader([Path(path)], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as reader:
         connections = [c for c in reader.connections if c.topic in topics]
         if not connections:  # an empty filter would read every topic
