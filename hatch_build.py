@@ -5,7 +5,10 @@ Wheels: the extension is compiled into the build directory and shipped as
 it is compiled in place, beside ``_accel.c`` (git ignores it), where the ``.pth`` of
 the editable wheel finds it. A failed compile (no compiler, no Python headers, no
 numpy headers) warns and installs the pure-Python runtime, which is complete on its
-own; ``GEOTYPES_PURE_PYTHON=1`` at build time skips the compile.
+own; ``GEOTYPES_PURE_PYTHON=1`` at build time skips the compile. Either way the outcome
+is recorded in ``geotypes/_build.txt`` (one line), which ``geotypes.info()`` reports
+and, after a failed compile, the runtime warns about once at import: pip shows a build
+hook's warnings only under ``pip -v``.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from typing import Any
 from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 
 SOURCE = Path("src", "geotypes", "_accel.c")
+RECORD = "_build.txt"  # read by geotypes._info
 
 
 def compile_accelerator(root: Path, out_dir: Path) -> Path:
@@ -58,28 +62,40 @@ class AcceleratorBuildHook(BuildHookInterface):  # type: ignore[type-arg]
             shutil.rmtree(self.temporary, ignore_errors=True)
 
     def initialize(self, version: str, build_data: dict[str, Any]) -> None:
-        if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
-            self.app.display_info("geotypes: GEOTYPES_PURE_PYTHON is set: no accelerator")
-            return
-        if sys.platform == "win32":
-            self.app.display_warning("geotypes: no accelerator on Windows: pure Python")
-            return
         root = Path(self.root)
         editable = version == "editable"
         if editable:
             out_dir = root / SOURCE.parent
         else:
             out_dir = self.temporary = Path(tempfile.mkdtemp(prefix="geotypes-accel-"))
+        outcome = self._compile(root, out_dir, editable, build_data)
+        record = out_dir / RECORD
+        record.write_text(outcome + "\n", encoding="utf-8")
+        if not editable:
+            build_data["force_include"][str(record)] = f"geotypes/{RECORD}"
+
+    def _compile(
+        self, root: Path, out_dir: Path, editable: bool, build_data: dict[str, Any]
+    ) -> str:
+        """Compile the accelerator if asked and possible; the line to record."""
+        if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
+            self.app.display_info("geotypes: GEOTYPES_PURE_PYTHON is set: no accelerator")
+            return "not built: GEOTYPES_PURE_PYTHON was set at install"
+        if sys.platform == "win32":
+            self.app.display_warning("geotypes: no accelerator on Windows: pure Python")
+            return "not built: no accelerator on Windows"
         try:
             target = compile_accelerator(root, out_dir)
         except (ImportError, OSError, subprocess.CalledProcessError) as error:
-            detail = getattr(error, "stderr", None) or str(error)
+            detail = (getattr(error, "stderr", None) or str(error)).strip()
             self.app.display_warning(
                 "geotypes: the accelerator did not compile; installing the pure-Python "
-                f"runtime (slower single-relation operations, same results): {detail.strip()}"
+                f"runtime (slower single-relation operations, same verdicts): {detail}"
             )
-            return
+            first = detail.splitlines()[0] if detail else type(error).__name__
+            return f"compile failed at install (no C compiler or headers?): {first}"
         build_data["pure_python"] = False
         build_data["infer_tag"] = True
         if not editable:
             build_data["force_include"][str(target)] = f"geotypes/{target.name}"
+        return f"built at install: {target.name}"

@@ -399,6 +399,8 @@ def stub_functions() -> list[str]:
         '_Function = TypeVar("_Function", bound=Callable[..., Any])',
         "def checked(function: _Function) -> _Function:",
         '    """Check each call against its relation annotations at run time, as mypy does."""',
+        "def info(file: TextIO | None = None) -> None:",
+        '    """Print the version, the runtime path and why, and the optional parts found."""',
     ]
 
 
@@ -559,6 +561,7 @@ def render_stub() -> str:
     functions = [
         "checked",
         "get_rotation_tolerance",
+        "info",
         "nearest_rotation_matrix",
         "rotation_tolerance",
     ]
@@ -584,7 +587,7 @@ def render_stub() -> str:
         "",
         "from collections.abc import Callable, Iterator",
         "from contextlib import AbstractContextManager",
-        "from typing import Any, Final, Generic, TypeAlias, TypeVar, overload",
+        "from typing import Any, Final, Generic, TextIO, TypeAlias, TypeVar, overload",
         "from typing import Literal as Lit",
         "",
         "import numpy as np",

@@ -29,6 +29,7 @@ from geotypes.rules import RELATIONS as _RELATIONS
 
 if TYPE_CHECKING:
     from geotypes._checked import checked as checked
+    from geotypes._info import info as info
     from geotypes._relations import AngularVelocity as AngularVelocity
     from geotypes._relations import AngularVelocityCoord as AngularVelocityCoord
     from geotypes._relations import Force as Force
@@ -80,6 +81,7 @@ __all__ = [
     "WrenchCoord",
     "checked",
     "get_rotation_tolerance",
+    "info",
     "nearest_rotation_matrix",
     "rotation_tolerance",
 ]
@@ -93,6 +95,7 @@ _VALIDATE = ("ROTATION_TOLERANCE", "get_rotation_tolerance", "rotation_tolerance
 _LAZY = {
     **dict.fromkeys(_VALIDATE, "geotypes._validate"),
     "checked": "geotypes._checked",
+    "info": "geotypes._info",  # what is installed: version, runtime path and why, extras
     "accelerated": "geotypes._relation",  # whether the compiled accelerator runs (a bool)
     "RelationGraph": "geotypes.graph._store",
     **{
@@ -107,6 +110,7 @@ _LAZY = {
             "GraphWarning",
             "RelationGraph",
             "checked",
+            "info",
             *_ANY_NAMES,
         )
     },

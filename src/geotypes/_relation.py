@@ -788,9 +788,27 @@ def _load_accelerator() -> types.ModuleType | None:
     try:
         from geotypes import _accel  # compiled by hatch_build.py (typed by _accel.pyi)
     except ImportError:
+        _warn_if_compile_failed()
         return None
     _accel.configure(Relation.__dict__["_names"], CoordRelation.__dict__["_numbers"])
     return _accel
+
+
+def _warn_if_compile_failed() -> None:
+    """Say once that the install's compile failed: pip shows that only under ``pip -v``."""
+    from geotypes._info import build_record
+
+    record = build_record()
+    if record is not None and record.startswith("compile failed"):
+        import warnings
+
+        warnings.warn(
+            f"geotypes: pure-Python runtime: the accelerator's {record}; same verdicts, "
+            "slower single-relation operations (python -m geotypes says more; "
+            "GEOTYPES_PURE_PYTHON=1 silences this)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
 
 
 _accel: Final = _load_accelerator()
