@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from geotypes import _relations, rules
+from geotypes import _frame, _relations, rules
 from geotypes._relation import CoordRelation, Relation
 from geotypes.graph import _plan
 from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
@@ -565,6 +565,15 @@ class RelationGraph:
     ) -> str:
         """Draw the graph to ``path`` (.svg, .png, .pdf) with Graphviz; returns the path."""
         return render_file(self.to_dot(highlight, refused), path)
+
+    def plot(
+        self, root: _frame.Frame[Any, Any] | str, ax: Any = None, *, scale: float | None = None
+    ) -> Any:
+        """Draw every frame's axes w.r.t. ``root``, and twists and wrenches as arrows
+        (matplotlib, ``pip install 'geotypes-rigid[plot]'``); the 3D Axes drawn on."""
+        from geotypes.graph._plot import plot
+
+        return plot(self, root, ax, scale=scale)
 
     def _drawing(
         self, highlight: Sequence[str] | None = None, refused: Iterable[Relation] = ()

@@ -17,7 +17,7 @@ Joint values are used as given, never clipped to the URDF's limits;
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TypeVar
 
@@ -36,7 +36,7 @@ from geotypes.urdf._model import (
 )
 
 if TYPE_CHECKING:
-    from geotypes import RelationGraph
+    from geotypes import RelationGraph, WrenchCoord
 
 __all__ = ["JointValues", "UrdfModel", "load"]
 
@@ -413,6 +413,21 @@ class UrdfModel:
                 if joint.type == "fixed":
                     graph.rigid(self.prefix + joint.child, self.prefix + joint.parent)
         return graph
+
+    def plot(
+        self,
+        q: JointValues,
+        ax: Any = None,
+        *,
+        relations: Iterable[TwistCoord | WrenchCoord] = (),
+        scale: float | None = None,
+    ) -> Any:
+        """Draw every link's frame at q w.r.t. the root link, and ``relations`` (twists,
+        wrenches) as arrows: ``self.graph(q)`` drawn by ``RelationGraph.plot``."""
+        graph = self.graph(q)
+        for relation in relations:
+            graph.add(relation)
+        return graph.plot(self.prefix + self.root, ax, scale=scale)
 
 
 def _same_batch(q: Array, dq: Array) -> None:

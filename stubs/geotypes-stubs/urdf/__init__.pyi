@@ -4,7 +4,7 @@ the mypy plugin binds each call's type variables to its literal names, and pyrig
 literals for ``LiteralString``-bound ones (one signature, no overloads, so that the plugin
 can follow it; pyright asks for literal names here)."""
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from typing_extensions import LiteralString, TypeAlias
 
-from geotypes import PoseCoord, RelationGraph, TwistCoord
+from geotypes import PoseCoord, RelationGraph, TwistCoord, WrenchCoord
 
 __all__ = [
     "Joint",
@@ -127,3 +127,12 @@ class UrdfModel:
         into: RelationGraph | None = None,
     ) -> RelationGraph:
         """A RelationGraph of the robot at q: one pose per joint, twists with dq."""
+    def plot(
+        self,
+        q: JointValues,
+        ax: Any = None,
+        *,
+        relations: Iterable[TwistCoord[Any, Any, Any, Any] | WrenchCoord[Any, Any, Any, Any]] = (),
+        scale: float | None = None,
+    ) -> Any:
+        """Draw every link's frame at q w.r.t. the root link, and twists and wrenches as arrows."""
