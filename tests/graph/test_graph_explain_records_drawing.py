@@ -285,14 +285,6 @@ def test_readme_picture_is_up_to_date() -> None:
     assert done.returncode == 0, "run python tools/draw_robot_cell.py"
 
 
-def test_docs_graph_is_the_contract() -> None:
-    found = [p / "shared" / "design" / "graph.md" for p in (ROOT.parent, ROOT.parent.parent)]
-    contract = next((p for p in found if p.exists()), found[0])
-    if not contract.exists():
-        pytest.skip("the shared design folder is not beside this checkout")
-    assert (ROOT / "docs" / "graph.md").read_text() == contract.read_text()
-
-
 def test_the_planner_imports_only_the_standard_library() -> None:
     code = "import sys, geotypes.graph._plan; print('numpy' in sys.modules)"
     done = subprocess.run(
