@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -33,46 +35,84 @@ def test_readme_shows_what_mypy_prints(tmp_path: Path) -> None:
     assert set(done.stdout.splitlines()) == _quick_start_output(), done.stdout
 
 
-def _readme_snippets() -> list[str]:
-    text = (ROOT / "README.md").read_text()
-    return [block.split("```")[0] for block in text.split("```python\n")[1:]]
+#: The documents whose Python snippets are type-checked with the plugin and run.
+DOCUMENTS = ("README.md", "docs/notes.md")
 
 
-def test_readme_snippets_check_and_run(tmp_path: Path) -> None:
-    """Every Python snippet of the README passes mypy and runs, but the mistake,
-    which fails both with the same message."""
+def _snippets(document: str) -> list[tuple[str, str, str | None]]:
+    """(id, snippet, the console block shown right after it, if any) of a document."""
+    text = (ROOT / document).read_text()
+    found = []
+    for index, block in enumerate(text.split("```python\n")[1:]):
+        snippet, after = block.split("```", 1)
+        console = None
+        rest = after.lstrip()
+        if rest.startswith("```console\n$ mypy "):
+            console = rest.split("```console\n", 1)[1].split("```", 1)[0]
+        found.append((f"{document}:{index}", snippet, console))
+    return found
+
+
+SNIPPETS = [item for document in DOCUMENTS for item in _snippets(document)]
+
+
+def test_the_documents_have_snippets() -> None:
+    assert len(_snippets("README.md")) >= 5
+    assert len(_snippets("docs/notes.md")) >= 3
+
+
+@pytest.fixture(scope="module")
+def mypy_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("mypy-cache")
+
+
+@pytest.mark.parametrize(
+    ("snippet", "console"), [s[1:] for s in SNIPPETS], ids=[s[0] for s in SNIPPETS]
+)
+def test_snippet_checks_and_runs(
+    snippet: str, console: str | None, tmp_path: Path, mypy_cache: Path
+) -> None:
+    """Every Python snippet passes mypy with the plugin and runs, but a mistake, which
+    fails both with the same message (and mypy prints what the document shows)."""
     import subprocess
     import sys
 
-    snippets = _readme_snippets()
-    assert len(snippets) >= 2
-    for index, snippet in enumerate(snippets):
-        path = tmp_path / f"snippet_{index}.py"
-        path.write_text(snippet)
-        checked = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "mypy",
-                "--config-file",
-                str(ROOT / "pyproject.toml"),
-                "--cache-dir",
-                str(tmp_path / "cache"),
-                str(path),
-            ],
-            capture_output=True,
-            text=True,
-            timeout=300,
-            check=False,
-        )
-        ran = subprocess.run(
-            [sys.executable, str(path)], capture_output=True, text=True, timeout=120, check=False
-        )
-        if "mistake" in snippet:
-            assert checked.returncode == 1, checked.stdout
-            message = checked.stdout.splitlines()[0].split(": error: ")[1].rsplit("  [", 1)[0]
-            assert ran.returncode == 1, ran.stdout
-            assert ran.stderr.strip().splitlines()[-1] == f"geotypes.SemanticError: {message}"
-        else:
-            assert checked.returncode == 0, checked.stdout
-            assert ran.returncode == 0, ran.stderr
+    name = console.splitlines()[0].split()[-1] if console else "snippet.py"
+    path = tmp_path / name
+    path.write_text(snippet)
+    checked = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mypy",
+            "--config-file",
+            str(ROOT / "pyproject.toml"),
+            "--cache-dir",
+            str(mypy_cache),
+            name,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+        cwd=tmp_path,
+    )
+    ran = subprocess.run(
+        [sys.executable, name],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        check=False,
+        cwd=tmp_path,
+    )
+    if "mistake" in snippet:
+        assert checked.returncode == 1, checked.stdout
+        message = checked.stdout.splitlines()[0].split(": error: ")[1].rsplit("  [", 1)[0]
+        assert ran.returncode == 1, ran.stdout
+        assert f"geotypes.SemanticError: {message}" in ran.stderr.splitlines(), ran.stderr
+        if console is not None:
+            shown = console.splitlines()[1:]
+            assert checked.stdout.splitlines()[: len(shown)] == shown
+    else:
+        assert checked.returncode == 0, checked.stdout
+        assert ran.returncode == 0, ran.stderr

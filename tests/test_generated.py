@@ -1,4 +1,4 @@
-"""The generated files (stubs, README tables) are up to date with the rules table."""
+"""The generated files (stubs, reference tables) are up to date with the rules table."""
 
 from __future__ import annotations
 

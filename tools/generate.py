@@ -1,7 +1,8 @@
-"""Write the typed interface and the README tables from the rules table.
+"""Write the typed interface and the reference tables from the rules table.
 
 ``python tools/generate.py`` writes ``stubs/geotypes-stubs/__init__.pyi``,
-``stubs/geotypes-stubs/py.typed`` and the generated sections of ``README.md``;
+``stubs/geotypes-stubs/py.typed`` and the generated sections of ``docs/reference.md``
+(the relations, the operations, the error codes; the README links to it);
 ``python tools/generate.py --check`` writes nothing and exits 1 if any of them
 is out of date. Everything is derived from ``geotypes.rules``: no constraint is
 restated here.
@@ -28,7 +29,7 @@ from geotypes.graph._plan import KINDS  # noqa: E402
 STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
 PY_TYPED = STUB_DIR / "py.typed"
-README = ROOT / "README.md"
+REFERENCE = ROOT / "docs" / "reference.md"
 
 #: Extra constructors (class methods taking names then arrays), per class.
 ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -658,7 +659,7 @@ def stub_any_names_aliases(classes: Sequence[rules.Relation]) -> list[str]:
 
 
 # --------------------------------------------------------------------------
-# The README tables.
+# The reference tables (docs/reference.md).
 # --------------------------------------------------------------------------
 
 
@@ -761,8 +762,8 @@ def end(name: str) -> str:
 
 
 def render_readme(current: str | None) -> str:
-    """README.md with only the text between each pair of markers replaced."""
-    text = current if current is not None else "# geotypes\n"
+    """docs/reference.md with only the text between each pair of markers replaced."""
+    text = current if current is not None else "# Reference\n"
     for name, render in SECTIONS.items():
         block = f"{begin(name)}\n{render()}\n{end(name)}"
         pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
@@ -789,11 +790,11 @@ def outputs() -> list[Output]:
     errors = table_errors()
     if errors:
         raise SystemExit("rules table inconsistent:\n  " + "\n  ".join(errors))
-    readme = README.read_text(encoding="utf-8") if README.exists() else None
+    reference = REFERENCE.read_text(encoding="utf-8") if REFERENCE.exists() else None
     return [
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
-        Output(README, render_readme(readme)),
+        Output(REFERENCE, render_readme(reference)),
     ]
 
 

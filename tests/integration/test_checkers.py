@@ -24,6 +24,7 @@ of that row.
 
 from __future__ import annotations
 
+import functools
 import json
 import re
 import shutil
@@ -38,7 +39,6 @@ from tests.integration.tools import BIN, EXAMPLES, ROOT, clean_env, in_ci, missi
 from tests.typecheck import harness
 
 DOC = ROOT / "docs" / "tools.md"
-README = ROOT / "README.md"
 TABLE = re.compile(r"<!-- checker-table:start -->\n(.*?)<!-- checker-table:end -->", re.S)
 EXPECT = re.compile(r"# expect: (?P<codes>geo-[\w-]+(?:, geo-[\w-]+)*)\s*$")
 PROBES = Path(__file__).resolve().parent / "checker_cases"
@@ -261,23 +261,81 @@ class Measured:
     false: dict[str, dict[str, int]]
 
 
+@dataclass(frozen=True)
+class Scratch:
+    """The examples, the cases and the probes copied once, with what must be reported."""
+
+    directory: Path
+    expected: list[Expected]
+    files: set[str]
+    probes: list[Probe]
+
+
 @pytest.fixture(scope="module")
-def measured(tmp_path_factory: pytest.TempPathFactory) -> Measured:
+def scratch(tmp_path_factory: pytest.TempPathFactory) -> Scratch:
     directory = tmp_path_factory.mktemp("checkers")
     expected, files = expected_in(directory)
     probes = probes_in(directory)
     files |= {probe.name for probe in probes}
-    runs: dict[str, Callable[[], dict[Where, list[str]]]] = {
-        "mypy + plugin": lambda: mypy_errors(directory, files, plugin=True),
-        "mypy, no plugin": lambda: mypy_errors(directory, files, plugin=False),
-        "basedpyright": lambda: pyright_errors(directory, files, "basedpyright", "standard"),
-        "pyright": lambda: pyright_errors(directory, files, "pyright", "standard"),
-        "pyright, off": lambda: pyright_errors(directory, files, "pyright", "off"),
-        "ty": lambda: ty_errors(directory, files),
-        "pyrefly": lambda: pyrefly_errors(directory, files, "default"),
-        "pyrefly, basic": lambda: pyrefly_errors(directory, files, "basic"),
+    return Scratch(directory, expected, files, probes)
+
+
+def _in(part: str, files: set[str]) -> set[str]:
+    return {name for name in files if name.startswith(f"{part}/")}
+
+
+def _runs(s: Scratch) -> dict[str, Callable[[], dict[Where, list[str]]]]:
+    d, files = s.directory, s.files
+    runs: dict[str, Callable[[], dict[Where, list[str]]]] = {}
+    for part in INCLUDE:  # mypy, the slowest, in three runs sharing one cache
+        for plugin, name in ((True, "mypy + plugin"), (False, "mypy, no plugin")):
+            runs[f"{name} {part}"] = functools.partial(mypy_errors, d, _in(part, files), plugin)
+    return runs | {
+        "basedpyright": lambda: pyright_errors(d, files, "basedpyright", "standard"),
+        "pyright": lambda: pyright_errors(d, files, "pyright", "standard"),
+        "pyright, off": lambda: pyright_errors(d, files, "pyright", "off"),
+        "ty": lambda: ty_errors(d, files),
+        "pyrefly": lambda: pyrefly_errors(d, files, "default"),
+        "pyrefly, basic": lambda: pyrefly_errors(d, files, "basic"),
     }
-    flagged = {name: only() for name, only in runs.items()}
+
+
+#: The runs of each checker: mypy's by directory.
+RUNS = {
+    name: [f"{name} {part}" for part in INCLUDE] if name.startswith("mypy") else [name]
+    for name in CHECKERS
+}
+
+
+#: Each run's errors, run once per session: one test per run, so the two minutes of
+#: checkers show progress test by test (none silent for long) instead of one fixture.
+_FLAGGED: dict[str, dict[Where, list[str]]] = {}
+
+
+def flagged_in(run_name: str, s: Scratch) -> dict[Where, list[str]]:
+    if run_name not in _FLAGGED:
+        _FLAGGED[run_name] = _runs(s)[run_name]()
+    return _FLAGGED[run_name]
+
+
+def flagged_by(name: str, s: Scratch) -> dict[Where, list[str]]:
+    """A checker's errors over the examples, the cases and the probes."""
+    merged: dict[Where, list[str]] = {}
+    for run_name in RUNS[name]:
+        merged |= flagged_in(run_name, s)
+    return merged
+
+
+@pytest.mark.parametrize("run_name", [r for runs in RUNS.values() for r in runs])
+def test_checker_runs(run_name: str, scratch: Scratch) -> None:
+    """Each checker runs over the examples, the cases and the probes (measured below)."""
+    assert isinstance(flagged_in(run_name, scratch), dict)
+
+
+@pytest.fixture(scope="module")
+def measured(scratch: Scratch) -> Measured:
+    expected, probes = scratch.expected, scratch.probes
+    flagged = {name: flagged_by(name, scratch) for name in CHECKERS}
     rows: dict[str, list[Expected]] = {}
     for item in expected:
         if item.code.startswith("geo-"):
@@ -311,9 +369,6 @@ def documented() -> dict[str, dict[str, str]]:
     text = DOC.read_text(encoding="utf-8")
     match = TABLE.search(text)
     assert match, f"no checker table in {DOC}"
-    readme = TABLE.search(README.read_text(encoding="utf-8"))
-    assert readme, f"no checker table in {README}"
-    assert readme.group(1) == match.group(1), f"the tables of {README} and {DOC} differ"
     lines = [line for line in match[1].splitlines() if line.startswith("|")]
     header = [cell.strip() for cell in lines[0].strip("|").split("|")]
     assert header[1:] == list(CHECKERS), header

@@ -110,3 +110,35 @@ def test_hook_refuses_the_seed_mistake_and_accepts_the_correct_file(tmp_path: Pa
     assert "Passed" in output, output
     log = run(["git", "log", "--format=%s"], cwd=user, timeout=60, env=env, check=True)
     assert log.stdout.split("\n")[0] == "the seed, done right"
+
+
+def readme_hook() -> str:
+    """The README's ``.pre-commit-config.yaml``: its yaml block that names ``repo: local``."""
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    blocks = [block.split("```")[0] for block in text.split("```yaml\n")[1:]]
+    found = [block for block in blocks if "repo: local" in block]
+    assert len(found) == 1, "the README shows one pre-commit configuration"
+    return found[0]
+
+
+def test_the_readme_hook_works_as_printed(tmp_path: Path) -> None:
+    """The README's snippet, copied as it is: the mypy of the active venv, with the plugin."""
+    module_available("pre_commit", "pre-commit")
+    env = git_env(tmp_path)
+    env["PATH"] = f"{sys.executable.rsplit('/', 1)[0]}:{env.get('PATH', '')}"  # venv active
+    user = tmp_path / "user"
+    user.mkdir()
+    run(["git", "init", "-q"], cwd=user, timeout=60, env=env, check=True)
+    mypy_config(user)
+    (user / ".pre-commit-config.yaml").write_text(readme_hook(), encoding="utf-8")
+    run([sys.executable, "-m", "pre_commit", "install"], cwd=user, timeout=120, env=env, check=True)
+
+    (user / "motion.py").write_text(MISTAKE.read_text(encoding="utf-8"), encoding="utf-8")
+    refused = commit(user, env, "the seed's mistake")
+    output = refused.stdout + refused.stderr
+    assert refused.returncode != 0, output
+    assert f"motion.py:14: error: {SEED_MESSAGE}  [geo-point]" in output, output
+
+    (user / "motion.py").write_text(CORRECT.read_text(encoding="utf-8"), encoding="utf-8")
+    accepted = commit(user, env, "the seed, done right")
+    assert accepted.returncode == 0, accepted.stdout + accepted.stderr
