@@ -19,7 +19,7 @@ import numpy as np
 from geotypes import PoseCoord, RelationGraph, TwistCoord, WrenchCoord
 
 
-def transform(rotation_z: float, translation: list[float]) -> np.ndarray:
+def transform(rotation_z: float, translation: list[float]) -> np.typing.NDArray[np.float64]:
     """A homogeneous transform: a turn about z (radians), then a translation (m)."""
     c, s = np.cos(rotation_z), np.sin(rotation_z)
     t = np.eye(4)
