@@ -156,18 +156,19 @@ def mypy_errors(directory: Path, files: set[str], plugin: bool) -> dict[Where, l
 
 
 def pyright_errors(
-    directory: Path, files: set[str], tool: str, mode: str
+    directory: Path, files: set[str], tool: str, mode: str, part: str | None = None
 ) -> dict[Where, list[str]]:
     executable = shutil.which(tool, path=str(BIN)) or shutil.which(tool)
     if executable is None:
         missing(tool, tool)
     assert executable is not None
-    project = directory / f"{tool}-{mode}"
+    project = directory / (f"{tool}-{mode}" + (f"-{part}" if part else ""))
     project.mkdir()
     for name in files:
         (project / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(directory / name, project / name)
-    config = {"typeCheckingMode": mode, "include": INCLUDE, "pythonVersion": "3.10"}
+    include = [part] if part else INCLUDE
+    config = {"typeCheckingMode": mode, "include": include, "pythonVersion": "3.10"}
     (project / "pyrightconfig.json").write_text(json.dumps(config), encoding="utf-8")
     done = run(
         [executable, "--outputjson", "--pythonpath", sys.executable, "-p", project],
@@ -280,6 +281,14 @@ def scratch(tmp_path_factory: pytest.TempPathFactory) -> Scratch:
     return Scratch(directory, expected, files, probes)
 
 
+#: The pyright family: (tool, mode, column).
+PYRIGHTS = (
+    ("basedpyright", "standard", "basedpyright"),
+    ("pyright", "standard", "pyright"),
+    ("pyright", "off", "pyright, off"),
+)
+
+
 def _in(part: str, files: set[str]) -> set[str]:
     return {name for name in files if name.startswith(f"{part}/")}
 
@@ -287,22 +296,23 @@ def _in(part: str, files: set[str]) -> set[str]:
 def _runs(s: Scratch) -> dict[str, Callable[[], dict[Where, list[str]]]]:
     d, files = s.directory, s.files
     runs: dict[str, Callable[[], dict[Where, list[str]]]] = {}
-    for part in INCLUDE:  # mypy, the slowest, in three runs sharing one cache
+    for part in INCLUDE:  # the slowest, by folder: mypy's runs share one cache
         for plugin, name in ((True, "mypy + plugin"), (False, "mypy, no plugin")):
             runs[f"{name} {part}"] = functools.partial(mypy_errors, d, _in(part, files), plugin)
+        for tool, mode, name in PYRIGHTS:
+            mine = _in(part, files)
+            runs[f"{name} {part}"] = functools.partial(pyright_errors, d, mine, tool, mode, part)
     return runs | {
-        "basedpyright": lambda: pyright_errors(d, files, "basedpyright", "standard"),
-        "pyright": lambda: pyright_errors(d, files, "pyright", "standard"),
-        "pyright, off": lambda: pyright_errors(d, files, "pyright", "off"),
         "ty": lambda: ty_errors(d, files),
         "pyrefly": lambda: pyrefly_errors(d, files, "default"),
         "pyrefly, basic": lambda: pyrefly_errors(d, files, "basic"),
     }
 
 
-#: The runs of each checker: mypy's by directory.
+#: The runs of each checker: mypy's and pyright's by folder.
+BY_FOLDER = {"mypy + plugin", "mypy, no plugin", *(name for _, _, name in PYRIGHTS)}
 RUNS = {
-    name: [f"{name} {part}" for part in INCLUDE] if name.startswith("mypy") else [name]
+    name: [f"{name} {part}" for part in INCLUDE] if name in BY_FOLDER else [name]
     for name in CHECKERS
 }
 
