@@ -66,6 +66,8 @@ from geotypes_mypy._arguments import by_parameter, has_splat
 from geotypes_mypy._codes import ERROR_CODES, NAME, UNCHECKED
 from geotypes_mypy._names import (
     from_error,
+    is_str_enum,
+    is_str_literal,
     known_to_differ,
     literal_of,
     names_of,
@@ -81,7 +83,11 @@ def _slot_type(typ: Type) -> Type | None:
     """The type a name argument gives its slot, or None if it is not a name."""
     proper = literal_of(typ)
     if isinstance(proper, LiteralType) and isinstance(proper.value, str):
-        return None if proper.is_enum_literal() else proper  # an enum that is not a str
+        if proper.is_enum_literal() and is_str_enum(proper.fallback.type):
+            return unknown_name()  # a str enum's member whose value mypy cannot tell
+        if proper.is_enum_literal() or not is_str_literal(proper):
+            return None  # an enum that is not a str, or a bytes literal
+        return proper
     if isinstance(proper, UnionType):
         if names_of(proper).known:
             return UnionType.make_union([literal_of(item) for item in proper.items])

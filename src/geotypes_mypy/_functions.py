@@ -45,6 +45,7 @@ from mypy.nodes import (
     Decorator,
     Expression,
     FuncDef,
+    FuncItem,
     OverloadedFuncDef,
     SymbolNode,
     TypeInfo,
@@ -193,6 +194,8 @@ class Formal:
     #: a ``*args`` or ``**kwargs`` parameter
     star: bool = False
     star2: bool = False
+    #: positional-only (``def f(p, /)``): ``name`` is the definition's, for messages only
+    positional_only: bool = False
 
 
 @dataclass(frozen=True)
@@ -330,17 +333,41 @@ def _checks(related: tuple[str, Instance], variables: dict[TypeVarId, TypeVarTyp
     return any(names_of(arg).known or _uses(arg, variables) for arg in related[1].args)
 
 
+def _positional_only_name(signature: CallableType, index: int) -> str | None:
+    """The name a positional-only parameter has in its definition (mypy's signature
+    names it None): messages say "argument 'p'", as the runtime does."""
+    definition = signature.definition
+    if isinstance(definition, Decorator):  # @classmethod, @staticmethod, ...
+        definition = definition.func
+    if not isinstance(definition, FuncItem):
+        return None
+    # a bound method's signature has lost the definition's first parameter (self, cls)
+    offset = len(definition.arguments) - len(signature.arg_names)
+    if offset not in (0, 1) or not 0 <= index + offset < len(definition.arguments):
+        return None
+    return definition.arguments[index + offset].variable.name
+
+
 def plan_of(label: str, signature: CallableType) -> Plan | None:
     """The plan of a call of ``signature``, or None to leave the call to mypy."""
     variables = _name_variables(signature)
     formals: list[Formal] = []
     for index, typ in enumerate(signature.arg_types):
-        formal = _formal(index, signature.arg_names[index], typ, variables)
+        name = signature.arg_names[index]
+        shown = name if name is not None else _positional_only_name(signature, index)
+        formal = _formal(index, shown, typ, variables)
         if formal is False:
             return None
         if isinstance(formal, Formal):
             kind = signature.arg_kinds[index]
-            formals.append(replace(formal, star=kind == ARG_STAR, star2=kind == ARG_STAR2))
+            formals.append(
+                replace(
+                    formal,
+                    star=kind == ARG_STAR,
+                    star2=kind == ARG_STAR2,
+                    positional_only=name is None and shown is not None,
+                )
+            )
     if not formals:
         return None
     return Plan(label, signature, tuple(formals), frozenset(variables))
@@ -583,7 +610,11 @@ def _actuals(
             # the items of one splat fill consecutive parameters: this one's is the n-th
             nth = sum(1 for earlier in ctx.args[:index] for e in earlier if e is expr)
             yield star_item(actual, nth, ctx.api), expr
-        elif kind == ARG_STAR2 and formal.name is not None and not formal.star2:
+        elif (
+            kind == ARG_STAR2
+            and formal.name is not None
+            and not (formal.star2 or formal.positional_only)
+        ):
             yield star2_item(actual, formal.name, ctx.api), expr
         elif kind == ARG_STAR2:
             yield star2_item(actual, "", ctx.api), expr

@@ -13,7 +13,6 @@ import dataclasses
 import functools
 from collections.abc import Callable
 
-from mypy.nodes import ARG_STAR, ARG_STAR2
 from mypy.plugin import MethodContext
 from mypy.types import Instance, Type, get_proper_type
 
@@ -34,8 +33,6 @@ def _query_result(method: str, relation: Relation, ctx: MethodContext) -> Type:
     default = get_proper_type(ctx.default_return_type)
     if not isinstance(default, Instance) or len(default.args) != len(relation.slots):
         return ctx.default_return_type
-    if any(kind in (ARG_STAR, ARG_STAR2) for kinds in ctx.arg_kinds for kind in kinds):
-        return ctx.default_return_type  # names from a splat: left to the runtime
     # Messages (an empty name) name the query, as the runtime does.
     named = dataclasses.replace(relation, name=f"RelationGraph.{method}", pinned=None)
     result = get_proper_type(constructed(named, ctx))

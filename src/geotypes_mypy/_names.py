@@ -72,6 +72,16 @@ def _short(typ: Type) -> str:
     return str(proper)
 
 
+def is_str_literal(typ: ProperType) -> bool:
+    """A string literal: mypy also keeps ``b"e"`` as a literal whose value is the text
+    ``"e"``, with ``bytes`` as its fallback; that is not a name (the runtime refuses it)."""
+    return (
+        isinstance(typ, LiteralType)
+        and isinstance(typ.value, str)
+        and typ.fallback.type.fullname != "builtins.bytes"
+    )
+
+
 def is_str_enum(info: TypeInfo) -> bool:
     """An enum whose members are strings (``StrEnum`` or a ``str`` mixin)."""
     return any(base.fullname == "builtins.str" for base in info.mro)
@@ -93,9 +103,21 @@ def enum_value(literal: LiteralType) -> str | None:
     ):
         return value_type.value
     auto = isinstance(value_type, Instance) and value_type.type.fullname == "enum.auto"
-    if auto and any(base.fullname == "enum.StrEnum" for base in info.mro):
+    if auto and _auto_is_lower_name(info):
         return literal.value.lower()  # StrEnum's auto(): the member's name, lower case
     return None
+
+
+def _auto_is_lower_name(info: TypeInfo) -> bool:
+    """``auto()`` gives the member's name in lower case: a ``StrEnum`` whose classes
+    above it define no ``_generate_next_value_`` of their own (one that does, say
+    ``name.upper()``, gives values the checker cannot know)."""
+    for base in info.mro:
+        if base.fullname == "enum.StrEnum":
+            return True
+        if "_generate_next_value_" in base.names:
+            return False
+    return False
 
 
 def literal_of(typ: Type) -> ProperType:
@@ -119,7 +141,7 @@ def literal_of(typ: Type) -> ProperType:
 def names_of(typ: Type) -> Names:
     """The literal names a slot type allows, or unknown."""
     proper = literal_of(typ)
-    if isinstance(proper, LiteralType) and isinstance(proper.value, str):
+    if isinstance(proper, LiteralType) and is_str_literal(proper):
         if proper.is_enum_literal():  # a member of an enum that is not a str
             return Names(None, proper)
         return Names(frozenset((proper.value,)), proper)

@@ -62,8 +62,19 @@ def expectations(path: Path) -> list[Diagnostic]:
     return found
 
 
+#: A case file for newer Pythons only says so in its first lines (``enum.StrEnum`` is 3.11+):
+#: ``# requires-python: 3.11``. mypy checks for the Python it runs on.
+_REQUIRES = re.compile(r"^# requires-python: (\d+)\.(\d+)$", re.M)
+
+
 def case_files() -> list[Path]:
-    return sorted(CASES.rglob("*.py"))
+    """Every case file that applies to the running Python."""
+    return sorted(path for path in CASES.rglob("*.py") if _applies(path))
+
+
+def _applies(path: Path) -> bool:
+    found = _REQUIRES.search(path.read_text()[:500])
+    return found is None or sys.version_info[:2] >= (int(found[1]), int(found[2]))
 
 
 def run_mypy(paths: list[Path], *extra: str, cache_dir: Path) -> dict[Path, list[Diagnostic]]:

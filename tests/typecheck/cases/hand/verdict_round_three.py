@@ -1,0 +1,68 @@
+"""Wrong verdicts of reliability round three (issue 20), each fixed:
+
+- a graph query whose names come from a splat was typed with the stubs' own type
+  variables (``_LitPoint``), and the next operation refused with those in the message;
+- a ``bytes`` literal as a name was accepted (the runtime refuses it), and ``b""`` was
+  reported as ``""``;
+- a positional-only parameter was named ``None`` in messages ("argument None").
+"""
+
+from typing import Literal
+
+from typing_extensions import reveal_type
+
+from geotypes import PoseCoord, PositionCoord, RelationGraph
+
+P = [1.0, 2.0, 3.0]
+T = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
+
+E = PositionCoord[Literal["e"], Literal["C"], Literal["f"], Literal["D"], Literal["r"]]
+
+
+def graph_query_from_a_splat(g: RelationGraph, names: list[str]) -> None:
+    tip = PoseCoord("tcp", "t", "Tool", "b", "b", "Base", "b", T)
+    queried = g.pose(*tip.names[:6])
+    # N: Revealed type is "geotypes.PoseCoord[Literal['tcp'], Literal['t'], Literal['Tool'], Literal['b'], Literal['b'], Literal['Base'], Literal['b']]"
+    reveal_type(queried)
+    queried.inverse().compose(tip)  # correct: no error
+    # E[geo-point]: PoseCoord.compose: the point of the argument must equal the reference point of the subject (expected "b", given "tcp")
+    # E[geo-orientation-frame]: PoseCoord.compose: the orientation frame of the argument must equal the reference orientation frame of the subject (expected "b", given "t")
+    # E[geo-body]: PoseCoord.compose: the body of the argument must equal the reference body of the subject (expected "Base", given "Tool")
+    # N: hint: these operands fit PoseCoord.compose with the inverse of the argument
+    # N: hint: these operands fit PoseCoord.compose with the inverse of the subject
+    queried.compose(queried)
+    # N: Revealed type is "geotypes.PoseCoord[Any, Any, Any, Any, Any, Any, Any]"
+    reveal_type(g.pose(*names))  # a list's items: unknown names, never an error
+    g.pose(*names).compose(tip)
+
+
+def bytes_are_not_names() -> None:
+    # E[geo-name]: PositionCoord: the point must be a non-empty name, given bytes
+    PositionCoord(b"e", "C", "f", "D", "r", P)
+    # E[geo-name]: PositionCoord: the point must be a non-empty name, given bytes
+    PositionCoord(b"", "C", "f", "D", "r", P)
+
+
+def publish(p: E, /) -> None: ...
+
+
+class Node:
+    def send(self, p: E, /, q: E) -> None: ...
+
+    @classmethod
+    def make(cls, p: E, /) -> None: ...
+
+    @staticmethod
+    def stat(p: E, /) -> None: ...
+
+
+def positional_only_parameters_are_named() -> None:
+    wrong = PositionCoord("x", "C", "f", "D", "r", P)
+    # E[geo-point]: publish: the point of argument 'p' must equal the point of parameter 'p' (expected "e", given "x")
+    publish(wrong)
+    # E[geo-point]: Node.send: the point of argument 'p' must equal the point of parameter 'p' (expected "e", given "x")
+    Node().send(wrong, PositionCoord("e", "C", "f", "D", "r", P))
+    # E[geo-point]: Node.make: the point of argument 'p' must equal the point of parameter 'p' (expected "e", given "x")
+    Node.make(wrong)
+    # E[geo-point]: Node.stat: the point of argument 'p' must equal the point of parameter 'p' (expected "e", given "x")
+    Node.stat(wrong)
