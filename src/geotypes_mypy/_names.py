@@ -141,7 +141,7 @@ def literal_of(typ: Type) -> ProperType:
 def names_of(typ: Type) -> Names:
     """The literal names a slot type allows, or unknown."""
     proper = literal_of(typ)
-    if isinstance(proper, LiteralType) and is_str_literal(proper):
+    if isinstance(proper, LiteralType) and isinstance(proper.value, str) and is_str_literal(proper):
         if proper.is_enum_literal():  # a member of an enum that is not a str
             return Names(None, proper)
         return Names(frozenset((proper.value,)), proper)
