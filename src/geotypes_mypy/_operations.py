@@ -170,6 +170,8 @@ def check_forms(
     results = [check_constraints(form.constraints, views) for form in op.forms]
     if any(not broken and not unchecked for broken, unchecked in results):
         return None, []
+    if _every_member_fits_a_form(op, views):
+        return None, []
     possible = [unchecked for broken, unchecked in results if not broken]
     if possible:  # unknown names: the runtime decides
         return None, possible[0]
@@ -183,6 +185,43 @@ def check_forms(
     message = format_form_error(op, shown, shown)
     code = form_code(op, lambda c: names_differ(names(c.given), names(c.expected)))
     return (message, code, op.forms[0].constraints[0].given[0]), []
+
+
+#: The most combinations of union members that ``_every_member_fits_a_form`` tries.
+_FORM_COMBINATIONS = 64
+
+
+def _every_member_fits_a_form(op: Operation, views: dict[str, View]) -> bool:
+    """Unions of literals in the forms' slots: every combination of their members fits
+    some form (the union rule: fine when every member is; each may choose its own
+    form, as each gives the runtime a kernel)."""
+    used = {ref for form in op.forms for c in form.constraints for ref in (c.given, c.expected)}
+    unions = [
+        (operand, slot, sorted(names.values))
+        for operand, slot in sorted(used)
+        if (names := views[operand].slots[slot]).values is not None and len(names.values) > 1
+    ]
+    if not unions or _product([len(members) for _, _, members in unions]) > _FORM_COMBINATIONS:
+        return False
+    for choice in itertools.product(*(members for _, _, members in unions)):
+        chosen = {operand: dict(view.slots) for operand, view in views.items()}
+        for (operand, slot, _), member in zip(unions, choice, strict=True):
+            names = views[operand].slots[slot]
+            chosen[operand][slot] = Names(frozenset((member,)), names.type)
+        single = {operand: View(slots) for operand, slots in chosen.items()}
+        if not any(
+            not broken and not unchecked
+            for broken, unchecked in (check_constraints(f.constraints, single) for f in op.forms)
+        ):
+            return False
+    return True
+
+
+def _product(counts: Sequence[int]) -> int:
+    total = 1
+    for count in counts:
+        total *= count
+    return total
 
 
 def _slot_of(views: dict[str, View]) -> Callable[[str, str], str | None]:

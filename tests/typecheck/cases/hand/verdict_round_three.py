@@ -4,14 +4,16 @@
   variables (``_LitPoint``), and the next operation refused with those in the message;
 - a ``bytes`` literal as a name was accepted (the runtime refuses it), and ``b""`` was
   reported as ``""``;
-- a positional-only parameter was named ``None`` in messages ("argument None").
+- a positional-only parameter was named ``None`` in messages ("argument None");
+- ``integrate`` refused a twist whose coordinate frame is a union each member of which
+  makes it one of the three forms.
 """
 
 from typing import Literal
 
 from typing_extensions import reveal_type
 
-from geotypes import PoseCoord, PositionCoord, RelationGraph
+from geotypes import PoseCoord, PositionCoord, RelationGraph, TwistCoord
 
 P = [1.0, 2.0, 3.0]
 T = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]]
@@ -66,3 +68,17 @@ def positional_only_parameters_are_named() -> None:
     Node.make(wrong)
     # E[geo-point]: Node.stat: the point of argument 'p' must equal the point of parameter 'p' (expected "e", given "x")
     Node.stat(wrong)
+
+
+def integrate_with_a_union_each_member_a_form(
+    frame: Literal["r", "w"], bad: Literal["r", "x"], point: Literal["e", "f"]
+) -> None:
+    """Each member of the union makes the twist one of the three forms: fine (the union
+    rule), although no single form fits the union itself."""
+    pose = PoseCoord("e", "r", "C", "f", "w", "D", "w", T)
+    pose.integrate(TwistCoord("e", "C", "D", frame, [0.0] * 6), 0.1)  # body or mixed
+    pose.integrate(TwistCoord(point, "C", "D", "w", [0.0] * 6), 0.1)  # mixed or spatial
+    # E[geo-coord-frame]: PoseCoord.integrate: the argument must be a body twist (point "e", coordinate frame "r"), a mixed twist (point "e", coordinate frame "w") or a spatial twist (point "f", coordinate frame "w"); given point "e", coordinate frame "r" | "x"
+    pose.integrate(TwistCoord("e", "C", "D", bad, [0.0] * 6), 0.1)
+    # E[geo-point]: PoseCoord.integrate: the argument must be a body twist (point "e", coordinate frame "r"), a mixed twist (point "e", coordinate frame "w") or a spatial twist (point "f", coordinate frame "w"); given point "e" | "f", coordinate frame "r" | "w"
+    pose.integrate(TwistCoord(point, "C", "D", frame, [0.0] * 6), 0.1)  # ("f", "r"): none
