@@ -91,7 +91,7 @@ from geotypes.rules import (
 from geotypes_mypy._arguments import star2_item, star_item
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
 from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
-from geotypes_mypy._names import Names, literal_of, names_of
+from geotypes_mypy._names import Names, literal_of, names_of, unknown_name
 from geotypes_mypy._operations import PACKAGE
 from geotypes_mypy._typevars import is_name, names_differ, variable_of
 
@@ -137,10 +137,23 @@ def _relation_items(typ: Type, depth: int = 1) -> Iterator[Instance]:
                     yield from _relation_items(element, depth - 1)
 
 
+def returned(ret_type: Type) -> Type:
+    """What a call gives once awaited: an ``async def``'s declared result is
+    ``Coroutine[Any, Any, R]``, whose R names the relations."""
+    proper = get_proper_type(ret_type)
+    if (
+        isinstance(proper, Instance)
+        and proper.type.fullname == "typing.Coroutine"
+        and len(proper.args) == 3
+    ):
+        return proper.args[2]
+    return ret_type
+
+
 def mentions_relations(signature: CallableType) -> bool:
     """The signature has a relation among its parameters (or their elements) or its
     return type (cheap)."""
-    for typ in (*signature.arg_types, signature.ret_type):
+    for typ in (*signature.arg_types, returned(signature.ret_type)):
         if next(_relation_items(typ), None) is not None:
             return True
     return False
@@ -254,7 +267,7 @@ def _name_variables(signature: CallableType) -> dict[TypeVarId, TypeVarType]:
         if isinstance(v, TypeVarType) and all(_literal_constraint(c) for c in v.values)
     }
     found: dict[TypeVarId, TypeVarType] = {}
-    for typ in (*signature.arg_types, signature.ret_type):
+    for typ in (*signature.arg_types, returned(signature.ret_type)):
         for item in _relation_items(typ):
             related = relation_of(item)
             assert related is not None
@@ -534,7 +547,7 @@ class _Call:
         env: dict[TypeVarId, Type] = {}
         for variable in self.plan.variables:
             bound = self.bindings.get(variable)
-            env[variable] = bound.names.type if bound else AnyType(TypeOfAny.special_form)
+            env[variable] = _result_name(bound.names) if bound else AnyType(TypeOfAny.special_form)
         return expand_type(default, env)
 
 
@@ -670,7 +683,7 @@ def overloaded_call(
             v.id: AnyType(TypeOfAny.special_form) for v in plan.signature.variables
         }
         for variable, bound in call.bindings.items():
-            env[variable] = bound.names.type
+            env[variable] = _result_name(bound.names)
         return expand_type(plan.signature.ret_type, env)
     if any(_accepts(other, ctx) for other in others):
         return ctx.default_return_type  # an item without relations takes the call
@@ -706,6 +719,16 @@ def _note(ctx: FunctionContext | MethodContext, message: str, context: Context) 
     """A note beside an error; the checker has ``note`` though its interface does not."""
     if isinstance(ctx.api, TypeChecker):
         ctx.api.note(message, context)
+
+
+def _result_name(names: Names) -> Type:
+    """The type a name variable takes in the result: its argument's, but a plain ``str``
+    is an unknown name (``Any``), as in a constructor's result, so that the result is
+    accepted where literal names are annotated (a return, an assignment)."""
+    proper = get_proper_type(names.type)
+    if isinstance(proper, Instance) and proper.type.fullname == "builtins.str":
+        return unknown_name()
+    return names.type
 
 
 def unbound_result(plan: Plan, ctx: FunctionContext | MethodContext) -> Type:

@@ -306,12 +306,10 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
         combos = _covering_combinations(op, per_operand)
     reported: set[str] = set()
     results: list[Type] = []
-    any_broken = False
     for views in combos:
         views = {**views, **names}
         broken, unchecked = check_constraints(op.constraints, views)
         for violation in broken:
-            any_broken = True
             message = format_violation(
                 op,
                 op.owner,
@@ -347,7 +345,6 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
         for violation in form_unchecked:
             report_unchecked(violation)
         if form_error is not None:
-            any_broken = True
             message, code, operand = form_error
             if message not in reported:
                 reported.add(message)
@@ -361,8 +358,9 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
             results.append(_result_type(op, views, ctx))
     if not enumerated:
         results.append(_result_type(op, _merged(per_operand), ctx))
-    if any_broken and len(combos) == 1:
-        return AnyType(TypeOfAny.from_error)
+    # A broken call still has the result its names say (each result slot from its
+    # operand, as the table defines it): not Any, which --strict's no-any-return and
+    # --disallow-any-expr would report again at a `return` or an assignment.
     return _union(results)
 
 

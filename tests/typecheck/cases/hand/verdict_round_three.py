@@ -5,11 +5,15 @@
 - a ``bytes`` literal as a name was accepted (the runtime refuses it), and ``b""`` was
   reported as ``""``;
 - a positional-only parameter was named ``None`` in messages ("argument None");
+- under --strict, a geo error in a returned chain added a follow-on [no-any-return];
+- a helper generic over names called with a ``str`` name was refused where literal
+  names are annotated (an assignment, a return), though unknown names are accepted;
+- an ``async`` helper generic over names returned ``str`` names: a wrong chain passed;
 - ``integrate`` refused a twist whose coordinate frame is a union each member of which
   makes it one of the three forms.
 """
 
-from typing import Literal
+from typing import Literal, TypeVar
 
 from typing_extensions import reveal_type
 
@@ -82,3 +86,51 @@ def integrate_with_a_union_each_member_a_form(
     pose.integrate(TwistCoord("e", "C", "D", bad, [0.0] * 6), 0.1)
     # E[geo-point]: PoseCoord.integrate: the argument must be a body twist (point "e", coordinate frame "r"), a mixed twist (point "e", coordinate frame "w") or a spatial twist (point "f", coordinate frame "w"); given point "e" | "f", coordinate frame "r" | "w"
     pose.integrate(TwistCoord(point, "C", "D", frame, [0.0] * 6), 0.1)  # ("f", "r"): none
+
+
+EG = PositionCoord[Literal["e"], Literal["C"], Literal["g"], Literal["E"], Literal["r"]]
+
+
+def broken_chain_returned() -> EG:
+    """Under --strict, a geo error in a returned chain is the one error: the call has
+    the result its names say, not Any (no follow-on [no-any-return])."""
+    a = PositionCoord("e", "C", "f", "D", "r", P)
+    b = PositionCoord("x", "D", "g", "E", "r", P)
+    # E[geo-point]: PositionCoord.compose: the point of the argument must equal the reference point of the subject (expected "f", given "x")
+    return a.compose(b)
+
+
+Child = TypeVar("Child", bound=str)
+Parent = TypeVar("Parent", bound=str)
+AB = PositionCoord[Literal["a"], Literal["a"], Literal["b"], Literal["b"], Literal["b"]]
+
+
+def link(child: Child, parent: Parent) -> PositionCoord[Child, Child, Parent, Parent, Parent]:
+    return PositionCoord(child, child, parent, parent, parent, P)
+
+
+def helper_called_with_a_str_name(name: str) -> AB:
+    """A str name is unknown in a helper's result too: accepted in an assignment and a
+    return where literal names are annotated (the contract), as a constructor's is."""
+    assigned: AB = link("a", name)
+    # N: Revealed type is "geotypes.PositionCoord[Literal['a'], Literal['a'], Any, Any, Any]"
+    reveal_type(link("a", name))
+    assigned.inverse()
+    return link("a", name)
+
+
+async def async_link(child: Child, parent: Parent) -> PositionCoord[Child, Child, Parent, Parent, Parent]:
+    return PositionCoord(child, child, parent, parent, parent, P)
+
+
+async def async_helpers_keep_their_names() -> None:
+    """An ``async`` helper generic over names: awaited, its result has the call's names."""
+    a = await async_link("a", "b")
+    # N: Revealed type is "geotypes.PositionCoord[Literal['a'], Literal['a'], Literal['b'], Literal['b'], Literal['b']]"
+    reveal_type(a)
+    b = await async_link("c", "d")
+    # E[geo-point]: PositionCoord.compose: the point of the argument must equal the reference point of the subject (expected "b", given "c")
+    # E[geo-body]: PositionCoord.compose: the body of the argument must equal the reference body of the subject (expected "b", given "c")
+    # E[geo-coord-frame]: PositionCoord.compose: the coordinate frame of the argument must equal the coordinate frame of the subject (expected "b", given "d")
+    a.compose(b)
+    a.compose(PositionCoord("b", "b", "z", "Z", "b", P))  # correct: no error
