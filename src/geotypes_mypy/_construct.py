@@ -74,6 +74,7 @@ from geotypes_mypy._names import (
     unknown_name,
 )
 from geotypes_mypy._operations import PACKAGE
+from geotypes_mypy._typevars import is_name, names_differ
 
 #: The class fixes a name (``class AB(PositionCoord[Lit["a"], ...])``) and the call gives another.
 FIXED_BY_CLASS = "{cls}: the {slot} is fixed by the class to {want} (given {got})"
@@ -165,7 +166,7 @@ def _check_pinned(
     given_names = names_of(args[slots.index(constraint.given[1])])
     expected_names = names_of(args[slots.index(constraint.expected[1])])
     context: Context = exprs.get(constraint.given[1], ctx.context)
-    if known_to_differ(given_names, expected_names):
+    if names_differ(given_names, expected_names):  # type variables are names too
         ctx.api.fail(
             format_violation(
                 None, relation.name, constraint, expected_names.shown(), given_names.shown()
@@ -173,7 +174,7 @@ def _check_pinned(
             context,
             code=ERROR_CODES[constraint.family],
         )
-    elif not (given_names.known and expected_names.known) and not (
+    elif not (is_name(given_names) and is_name(expected_names)) and not (
         from_error(given_names) or from_error(expected_names)
     ):
         unknown = given_names if not given_names.known else expected_names

@@ -9,6 +9,8 @@
 - a helper generic over names called with a ``str`` name was refused where literal
   names are annotated (an assignment, a return), though unknown names are accepted;
 - an ``async`` helper generic over names returned ``str`` names: a wrong chain passed;
+- a pinned-frame mismatch between two type variables at construction in a helper
+  was only geo-unchecked;
 - ``integrate`` refused a twist whose coordinate frame is a union each member of which
   makes it one of the three forms.
 """
@@ -134,3 +136,11 @@ async def async_helpers_keep_their_names() -> None:
     # E[geo-coord-frame]: PositionCoord.compose: the coordinate frame of the argument must equal the coordinate frame of the subject (expected "b", given "d")
     a.compose(b)
     a.compose(PositionCoord("b", "b", "z", "Z", "b", P))  # correct: no error
+
+
+def pinned_frames_in_a_helper(child: Child, parent: Parent) -> None:
+    """Two different type variables are different names at construction too: the pinned
+    coordinate frame of a pose is checked inside a generic helper."""
+    # E[geo-coord-frame]: PoseCoord: the coordinate frame must equal the reference orientation frame (expected Parent, given Child)
+    PoseCoord(child, child, child, parent, parent, parent, child, T)
+    PoseCoord(child, child, child, parent, parent, parent, parent, T)  # correct
