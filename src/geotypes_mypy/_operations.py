@@ -518,7 +518,7 @@ def super_call(op: Operation, ctx: FunctionContext) -> Type:
     return operation_result(op, method_ctx)
 
 
-def as_method_call(ctx: FunctionContext, receiver: ProperType) -> MethodContext:
+def as_method_call(ctx: FunctionContext | MethodContext, receiver: ProperType) -> MethodContext:
     """A call mypy checks as a function's (``super().compose(x)``, a stored operation),
     as the method call on ``receiver`` that it is."""
     return MethodContext(

@@ -24,7 +24,15 @@ from mypy.plugin import (
     Plugin,
     ReportConfigContext,
 )
-from mypy.types import CallableType, FunctionLike, Instance, Type, TypeType, get_proper_type
+from mypy.types import (
+    CallableType,
+    FunctionLike,
+    Instance,
+    Overloaded,
+    Type,
+    TypeType,
+    get_proper_type,
+)
 
 from geotypes.rules import OPERATIONS, RELATIONS, TABLE_HASH, Operation, Relation
 from geotypes_mypy import _config
@@ -223,7 +231,15 @@ class GeotypesPlugin(Plugin):
     def _of_call(self, op: Operation, ctx: FunctionContext) -> Type:
         if is_super_call(ctx):
             return super_call(op, ctx)
-        return stored_operation(self._operation, ctx)
+        return stored_operation(self._operation, self._stored_constructor, ctx)
+
+    def _stored_constructor(self, fullname: str) -> Callable[[FunctionContext], Type] | None:
+        """The constructor check of a relation's class method read into a variable."""
+        class_fullname, _, method = fullname.rpartition(".")
+        if method not in CONSTRUCTOR_METHODS:
+            return None
+        relation = self._relation_of(class_fullname)
+        return _constructor(RELATIONS[relation]) if relation is not None else None
 
     def _is_variable(self, fullname: str) -> bool:
         """A local name, or a module's variable: a call of it may be a stored operation."""
@@ -324,7 +340,41 @@ class GeotypesPlugin(Plugin):
                 return _guarded(
                     _constructor(RELATIONS[relation]), _default_return, f"{relation}.{method}"
                 )
+        stored = self._class_attribute(fullname)
+        if stored is not None:  # class Ops: compose = PositionCoord.compose; Ops.compose(a, b)
+            return stored
         return self.user_functions.result_hook(fullname)
+
+    def _class_attribute(self, fullname: str) -> Callable[[MethodContext], Type] | None:
+        """The hook of a call of a user class's attribute that holds an operation."""
+        class_fullname, _, name = fullname.rpartition(".")
+        known = self._attributes.get(fullname)
+        if known is not None and not self.user_functions.revalidate:
+            return self._stored_method_hook if known else None
+        try:
+            node = self.lookup_fully_qualified(class_fullname) if class_fullname else None
+        except (KeyError, AssertionError):
+            node = None
+        info = node.node if node is not None else None
+        symbol = info.names.get(name) if isinstance(info, TypeInfo) else None
+        found = (
+            symbol is not None
+            and isinstance(symbol.node, Var)
+            and isinstance(get_proper_type(symbol.node.type), (CallableType, Overloaded))
+        )
+        self._attributes[fullname] = found
+        return self._stored_method_hook if found else None
+
+    def _class_attribute_call(self, ctx: MethodContext) -> Type:
+        """``Ops.compose(a, b)`` read from the class: the stored operation's check. Read
+        from an instance, Python binds the instance as the subject: mypy's error stands."""
+        receiver = get_proper_type(ctx.type)
+        if not (
+            isinstance(receiver, TypeType)
+            or (isinstance(receiver, FunctionLike) and receiver.is_type_obj())
+        ):
+            return ctx.default_return_type
+        return stored_operation(self._operation, self._stored_constructor, ctx)
 
     def _class_method_hook(
         self, method: str, relation: str
@@ -355,10 +405,16 @@ class GeotypesPlugin(Plugin):
         self.user_functions = UserFunctions(self, options, _guarded)
         self._operations: dict[str, Operation | None] = {}
         self._variables: dict[str, bool] = {}
+        self._attributes: dict[str, bool] = {}  # a user class's attribute holds a callable
         self._stored_hook = _guarded(
-            functools.partial(stored_operation, self._operation),
+            functools.partial(stored_operation, self._operation, self._stored_constructor),
             _default_return,
             "a stored operation",
+        )
+        self._stored_method_hook = _guarded(
+            self._class_attribute_call,
+            _default_return,
+            "an operation stored as a class attribute",
         )
 
     def get_customize_class_mro_hook(
