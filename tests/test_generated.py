@@ -64,6 +64,10 @@ def test_stub_matches_runtime() -> None:
             runtime = list(inspect.signature(getattr(cls, member)).parameters)
             if not isinstance(attr, classmethod) and runtime and runtime[0] == "self":
                 runtime = runtime[1:]
+            if member == "of" and "coord" not in params:
+                # ``of`` takes coord= at run time everywhere: where the stub has none (or
+                # not in its first overload), to refuse it with the table's message
+                runtime = [p for p in runtime if p != "coord"]
             if runtime != params:
                 problems.append(f"{name}.{member}: stub {params}, runtime {runtime}")
     assert not problems, "\n".join(problems)

@@ -302,6 +302,7 @@ def stub_relation(relation: rules.Relation) -> list[str]:
         lines += constructor_overloads(
             relation, name, [f"{a}: ArrayLike" for a in arrays], classmethod=True
         )
+    lines += stub_of(relation)
     if relation.name in REPRESENTED:
         lines += stub_representations(relation, REPRESENTED[relation.name])
     for slot in relation.slots:
@@ -427,6 +428,76 @@ def stub_frame() -> list[str]:
         "    def __eq__(self, other: object) -> bool: ...",
         "    def __hash__(self) -> int: ...",
     ]
+
+
+#: The LiteralString TypeVar of each Frame field ``of`` reads: (argument, field) -> TypeVar.
+FRAME_TYPEVARS = {
+    ("frame", "name"): literal_var("point"),
+    ("frame", "body"): literal_var("body"),
+    ("ref", "name"): literal_var("ref_point"),
+    ("ref", "body"): literal_var("ref_body"),
+    ("coord", "name"): literal_var("coord_frame"),
+}
+
+
+def frame_params(
+    mapping: rules.FrameMapping, variant: str, *, coord: bool
+) -> tuple[dict[str, str], list[str]]:
+    """The Frame parameters of ``of`` (or a query by frames) and the result's arguments.
+
+    ``variant`` ``literal``: each field read is its LiteralString TypeVar (pyright and
+    mypy keep the literals), a field not read is Any; ``str``: Any everywhere. With
+    ``coord`` False a ``default`` coordinate frame is the reference frame's.
+    """
+    sources = list(mapping.sources)
+    if mapping.coord == "default" and not coord:
+        sources = [("ref", "name") if src == ("coord", "name") else src for src in sources]
+    used = set(sources)
+    params: dict[str, str] = {}
+    operands = list(mapping.frames) + (["coord"] if coord else [])
+    for operand in operands:
+        fields = [
+            FRAME_TYPEVARS[(operand, field)]
+            if variant == "literal" and (operand, field) in used
+            else "Any"
+            for field in ("name", "body")
+        ]
+        params[operand] = f"Frame[{', '.join(fields)}]"
+    args = [FRAME_TYPEVARS[src] if variant == "literal" else "Any" for src in sources]
+    return params, args
+
+
+def _of_coord_variants(mapping: rules.FrameMapping) -> tuple[bool, ...]:
+    """Whether each literal overload of ``of`` takes ``coord=``: positions both ways."""
+    return {"default": (False, True), "required": (True,)}.get(mapping.coord, (False,))
+
+
+def stub_of(relation: rules.Relation) -> list[str]:
+    """``<relation>.of(frame, ref, [numbers], [coord=])``: the long form's names from frames."""
+    mapping = rules.FRAME_MAPPINGS[relation.name]
+    arrays = constructor_arrays(relation)
+    positional = [a for a in arrays if a != "*" and a.startswith("numbers")]
+    keywords = [a for a in arrays if a != "*" and not a.startswith("numbers")]
+    doc = f"The {relation.summary}, from frames: exactly the long form's names."
+    lines: list[str] = []
+    variants = [("literal", c) for c in _of_coord_variants(mapping)]
+    variants.append(("str", mapping.coord in ("default", "required")))
+    for variant, coord in variants:
+        frames, args = frame_params(mapping, variant, coord=coord)
+        params = ["cls", *(f"{o}: {frames[o]}" for o in mapping.frames), *positional]
+        named = [f"coord: {frames['coord']}"] if coord else []
+        if variant == "str" and mapping.coord == "default":
+            named = [f"coord: {frames['coord']} = ..."]
+        if named or keywords:
+            params += ["*", *named, *keywords]
+        sig = f"    def of({', '.join(params)}) -> {generic(relation.name, args)}:"
+        if variant == "literal":
+            sig += " ...  # pyright: ignore[reportOverlappingOverload]"
+        else:  # the last overload carries the docstring
+            sig += "  # type: ignore[overload-cannot-match]"
+        lines += ["    @overload", "    @classmethod", sig]
+    lines.append(f'        """{doc}"""')
+    return lines
 
 
 def stub_semantic_error() -> list[str]:

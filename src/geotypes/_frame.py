@@ -12,12 +12,12 @@ Contract: ``shared/design/semantics.md``, "Third edition: frames and roles".
 
 from __future__ import annotations
 
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, NoReturn, TypeVar
 
 from geotypes import rules
 from geotypes._errors import SemanticError
 
-__all__ = ["Frame"]
+__all__ = ["Frame", "frame_names"]
 
 _Name = TypeVar("_Name", bound=str)
 _Body = TypeVar("_Body", bound=str)
@@ -85,3 +85,56 @@ class Frame(Generic[_Name, _Body]):
 
 
 Frame.__module__ = "geotypes"  # shown as geotypes.Frame, the public name
+
+
+#: ``coord`` not given (``None`` is a value the caller may pass by mistake).
+ABSENT: Any = type("_Absent", (), {"__repr__": lambda self: "<absent>"})()
+
+
+def frame_names(
+    mapping: rules.FrameMapping, operation: str, frames: tuple[object, ...], coord: object
+) -> tuple[str, ...]:
+    """The long form's names of the relation ``mapping`` builds from ``frames``.
+
+    ``frames`` are the positional Frame arguments (``frame``, ``ref``), ``coord`` the
+    ``coord=`` argument or ``ABSENT``. A wrong count, an argument that is not a Frame
+    (``geo-kind``), ``coord=`` missing where required or given where the coordinate
+    frame is pinned or absent (``geo-coord-frame``) raise the table's messages, in
+    that order.
+    """
+    if len(frames) != len(mapping.frames):
+        raise TypeError(rules.format_frame_count_error(operation, mapping, len(frames)))
+    given: dict[str, Frame[Any, Any]] = {}
+    for param, value in zip(mapping.frames, frames, strict=True):
+        given[param] = _frame(operation, param, value)
+    if coord is ABSENT:
+        if mapping.coord == "required":
+            _coord_error(mapping, operation)
+        if mapping.coord == "default":
+            given["coord"] = given["ref"]
+    elif mapping.coord in ("default", "required"):
+        given["coord"] = _frame(operation, "coord", coord)
+    else:
+        _coord_error(mapping, operation)
+    return tuple(
+        given[operand]._name if field == "name" else given[operand]._body
+        for operand, field in mapping.sources
+    )
+
+
+def _frame(operation: str, param: str, value: object) -> Frame[Any, Any]:
+    if isinstance(value, Frame):
+        return value
+    raise SemanticError(
+        rules.format_frame_kind_error(operation, param, type(value).__name__),
+        code="geo-kind",
+        operation=operation,
+    )
+
+
+def _coord_error(mapping: rules.FrameMapping, operation: str) -> NoReturn:
+    raise SemanticError(
+        rules.format_frame_coord_error(operation, mapping),
+        code="geo-coord-frame",
+        operation=operation,
+    )

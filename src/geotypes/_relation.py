@@ -41,6 +41,7 @@ from numpy.typing import DTypeLike, NDArray
 
 from geotypes import _hints, _kernels, _validate, rules
 from geotypes._errors import SemanticError
+from geotypes._frame import ABSENT, frame_names
 
 __all__ = ["CoordRelation", "Relation", "install_operations"]
 
@@ -62,6 +63,7 @@ class Relation:
         for index, slot in enumerate(row.slots):
             setattr(cls, slot, _slot_property(index, slot))
         cls.__init__ = _compile_init(row)  # type: ignore[method-assign]  # generated from the row
+        cls.of = classmethod(_compile_of(row))  # type: ignore[attr-defined]  # from frames
 
     def __class_getitem__(cls, params: object) -> types.GenericAlias:
         """``PositionCoord[Lit["e"], ...]`` works at run time too (for annotations)."""
@@ -404,6 +406,49 @@ def _compile_init(row: rules.Relation) -> Callable[..., None]:
     init.__qualname__ = f"{row.name}.__init__"
     init.__doc__ = f"The {row.summary}." + (f" Numbers: {row.numbers}." if row.numbers else "")
     return init
+
+
+def _compile_of(row: rules.Relation) -> Callable[..., Relation]:
+    """The class method ``of``: the relation from frames (``rules.FRAME_MAPPINGS``).
+
+    Its Frame parameters are the mapping's (``frame``, ``ref``; ``coord=`` keyword),
+    then the constructor's numbers; it builds ``cls`` with exactly the long form's names.
+    """
+    mapping = rules.FRAME_MAPPINGS[row.name]
+    frames = ", ".join(mapping.frames)
+    call = f"_names(_mapping, _label, ({frames},), coord)"
+    if not row.coordinate:
+        params, args = "", ""
+    elif not row.components:
+        params, args = ", numbers", ", numbers"
+    else:
+        first, second = row.components
+        params = ", numbers=None"
+        args = f", numbers, {first}={first}, {second}={second}"
+    keywords = "coord=_ABSENT"
+    if row.components:
+        first, second = row.components
+        keywords += f", {first}=None, {second}=None"
+    source = f"def of(cls, {frames}{params}, *, {keywords}):\n    return cls(*{call}{args})\n"
+    of = _exec(
+        source,
+        "of",
+        {
+            "_names": frame_names,
+            "_mapping": mapping,
+            "_label": f"{row.name}.of",
+            "_ABSENT": ABSENT,
+        },
+    )
+    of.__qualname__ = f"{row.name}.of"
+    coord = {
+        "none": "",
+        "pinned": " The coordinate frame is pinned to the reference frame.",
+        "default": " ``coord=`` (a Frame) defaults to ``ref``.",
+        "required": " ``coord=`` (a Frame) is required.",
+    }[mapping.coord]
+    of.__doc__ = f"The {row.summary}, from frames (names as the long form's).{coord}"
+    return of
 
 
 # --------------------------------------------------------------------------

@@ -22,7 +22,10 @@ from typing import Final, NamedTuple
 
 __all__ = [
     "CODES",
+    "FRAME_COORD_POLICIES",
     "FRAME_FIELDS",
+    "FRAME_MAPPINGS",
+    "FRAME_SOURCES",
     "NAME",
     "OPERATIONS",
     "RELATIONS",
@@ -31,6 +34,7 @@ __all__ = [
     "Code",
     "Constraint",
     "Form",
+    "FrameMapping",
     "Operation",
     "Param",
     "Relation",
@@ -43,6 +47,9 @@ __all__ = [
     "format_call_violation",
     "format_elements_unchecked",
     "format_form_error",
+    "format_frame_coord_error",
+    "format_frame_count_error",
+    "format_frame_kind_error",
     "format_frame_name_error",
     "format_kind_error",
     "format_name_error",
@@ -1172,6 +1179,117 @@ def format_frame_name_error(field: str, got: str) -> str:
     return NAME_ERROR.format(operation="Frame", slot=FRAME_FIELDS[field], got=got)
 
 
+# Relations built from frames (third edition): ``PoseCoord.of(tcp, base, T)``.
+# Every slot takes the name or the body of one Frame argument: ``frame`` (the
+# relation's own frame), ``ref`` (the reference frame) or ``coord`` (the frame whose
+# orientation frame expresses the numbers). Derived from the slots, so a new row
+# gets ``of`` (and graph queries by frames) without a line here.
+
+#: Slot -> (the Frame argument, its field) that gives it.
+FRAME_SOURCES: Final[dict[Slot, tuple[str, str]]] = {
+    "point": ("frame", "name"),
+    "orientation_frame": ("frame", "name"),
+    "body": ("frame", "body"),
+    "ref_point": ("ref", "name"),
+    "ref_orientation_frame": ("ref", "name"),
+    "ref_body": ("ref", "body"),
+    "coord_frame": ("coord", "name"),
+}
+
+#: How ``of`` takes the coordinate frame: ``none`` (a semantic relation), ``pinned``
+#: (orientations, poses: the reference frame, no parameter), ``default`` (positions:
+#: ``coord=`` defaults to the reference frame), ``required`` (every other coordinate
+#: relation: velocities, twists, forces, torques, wrenches, ...).
+FRAME_COORD_POLICIES: Final = ("none", "pinned", "default", "required")
+
+FRAME_KIND: Final = "Frame"
+FRAME_COORD_REQUIRED: Final = (
+    "{operation}: coord= is required: the coordinate frame of a {relation} is not implied "
+    "by its frames (give coord=, the Frame whose orientation frame expresses the numbers)"
+)
+FRAME_COORD_PINNED: Final = (
+    "{operation}: no coord=: the coordinate frame of {article} {relation} is pinned to its "
+    "reference orientation frame, the frame 'ref'"
+)
+FRAME_COORD_NONE: Final = "{operation}: no coord=: {article} {relation} has no coordinate frame"
+FRAME_COUNT: Final = "{operation}: {count} Frame arguments expected ({params}), given {given}"
+
+
+@dataclass(frozen=True)
+class FrameMapping:
+    """How ``<relation>.of`` (and a graph query by frames) names a relation's slots.
+
+    ``frames`` are the positional Frame parameters in order (``frame``, ``ref``; a
+    relation with no slot of its own frame takes ``ref`` alone); ``sources`` give,
+    per slot in order, the Frame argument and its field (``name`` or ``body``);
+    ``coord`` is one of ``FRAME_COORD_POLICIES``.
+    """
+
+    relation: str
+    frames: tuple[str, ...]
+    sources: tuple[tuple[str, str], ...]
+    coord: str
+
+    @property
+    def params(self) -> tuple[str, ...]:
+        """The Frame parameters: the positional ones, then ``coord`` if it is one."""
+        return self.frames + (("coord",) if self.coord in ("default", "required") else ())
+
+
+def _frame_mapping(row: Relation) -> FrameMapping:
+    sources = {slot: FRAME_SOURCES[slot] for slot in row.slots}
+    if not row.coordinate:
+        coord = "none"
+    elif row.pinned is not None:
+        coord = "pinned"
+        sources[row.pinned[0]] = FRAME_SOURCES[row.pinned[1]]
+    elif "ref_point" in row.slots:
+        coord = "default"
+    else:
+        coord = "required"
+    used = {operand for operand, _ in sources.values()}
+    frames = tuple(operand for operand in ("frame", "ref") if operand in used)
+    return FrameMapping(row.name, frames, tuple(sources[slot] for slot in row.slots), coord)
+
+
+#: Every relation's mapping from frames, by relation name.
+FRAME_MAPPINGS: Final[dict[str, FrameMapping]] = {
+    name: _frame_mapping(row) for name, row in RELATIONS.items()
+}
+
+
+def format_frame_kind_error(operation: str, param: str, got: str) -> str:
+    """The message for an argument of ``of`` (or a query by frames) that is not a Frame."""
+    return KIND_ERROR.format(
+        operation=operation,
+        operand=f"the argument {param!r}",
+        article=_article(FRAME_KIND),
+        kind=FRAME_KIND,
+        got=got,
+    )
+
+
+def format_frame_coord_error(operation: str, mapping: FrameMapping) -> str:
+    """The message for ``coord=`` missing where required, or given where there is none."""
+    template = {
+        "required": FRAME_COORD_REQUIRED,
+        "pinned": FRAME_COORD_PINNED,
+        "none": FRAME_COORD_NONE,
+    }[mapping.coord]
+    relation = mapping.relation
+    return template.format(operation=operation, relation=relation, article=_article(relation))
+
+
+def format_frame_count_error(operation: str, mapping: FrameMapping, given: int) -> str:
+    """The message for a call by frames with too few or too many Frame arguments."""
+    return FRAME_COUNT.format(
+        operation=operation,
+        count=len(mapping.frames),
+        params=", ".join(mapping.frames),
+        given=given,
+    )
+
+
 def format_unchecked(
     operation: Operation | None, relation: str, constraint: Constraint, got: str
 ) -> str:
@@ -1306,8 +1424,14 @@ def _table_hash() -> str:
         UNCHECKED_ELEMENTS,
         UNREAD_ELEMENTS,
         SPLAT_ELEMENTS,
+        FRAME_COORD_REQUIRED,
+        FRAME_COORD_PINNED,
+        FRAME_COORD_NONE,
+        FRAME_COUNT,
     ):
         digest.update(template.encode())
+    for mapping in FRAME_MAPPINGS.values():
+        digest.update(repr(mapping).encode())
     return digest.hexdigest()[:16]
 
 

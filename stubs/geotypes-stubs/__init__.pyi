@@ -163,6 +163,13 @@ class Position(Generic[_Point, _Body, _RefPoint, _RefBody]):
     def __init__(self: Position[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody], point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Position[Any, Any, Any, Any], point: str, body: str, ref_point: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody]) -> Position[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Position[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The position of point|body w.r.t. ref_point|ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -201,6 +208,16 @@ class PositionCoord(Generic[_Point, _Body, _RefPoint, _RefBody, _CoordFrame]):
     def __init__(self: PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: PositionCoord[Any, Any, Any, Any, Any], point: str, body: str, ref_point: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any] = ...) -> PositionCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -268,6 +285,13 @@ class Orientation(Generic[_OrientationFrame, _Body, _RefOrientationFrame, _RefBo
     def __init__(self: Orientation[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody], orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Orientation[Any, Any, Any, Any], orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody]) -> Orientation[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Orientation[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, from frames: exactly the long form's names."""
     @property
     def orientation_frame(self) -> _OrientationFrame: ...
     @property
@@ -294,6 +318,13 @@ class OrientationCoord(Generic[_OrientationFrame, _Body, _RefOrientationFrame, _
     def __init__(self: OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame], orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, coord_frame: _LitRefOrientationFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: OrientationCoord[Any, Any, Any, Any, Any], orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike) -> OrientationCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike) -> OrientationCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @overload
     @classmethod
     def from_quaternion_wxyz(cls, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, coord_frame: _LitRefOrientationFrame, quaternion: ArrayLike) -> OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...  # pyright: ignore[reportOverlappingOverload]
@@ -395,6 +426,13 @@ class Pose(Generic[_Point, _OrientationFrame, _Body, _RefPoint, _RefOrientationF
     def __init__(self: Pose[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody], point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Pose[Any, Any, Any, Any, Any, Any], point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody]) -> Pose[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Pose[Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -444,6 +482,13 @@ class PoseCoord(Generic[_Point, _OrientationFrame, _Body, _RefPoint, _RefOrienta
     @overload
     @classmethod
     def from_rotation_translation(cls, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str, coord_frame: str, rotation: ArrayLike, translation: ArrayLike) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike) -> PoseCoord[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @overload
     @classmethod
     def from_quaternion_wxyz_translation(cls, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, coord_frame: _LitRefOrientationFrame, quaternion: ArrayLike, translation: ArrayLike) -> PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...  # pyright: ignore[reportOverlappingOverload]
@@ -573,6 +618,13 @@ class LinearVelocity(Generic[_Point, _Body, _RefBody]):
     def __init__(self: LinearVelocity[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: LinearVelocity[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> LinearVelocity[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> LinearVelocity[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear velocity of point|body w.r.t. ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -595,6 +647,13 @@ class LinearVelocityCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: LinearVelocityCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> LinearVelocityCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -646,6 +705,13 @@ class AngularVelocity(Generic[_Body, _RefBody]):
     def __init__(self: AngularVelocity[_LitBody, _LitRefBody], body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: AngularVelocity[Any, Any], body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody]) -> AngularVelocity[_LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> AngularVelocity[Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular velocity of body w.r.t. ref_body, from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -664,6 +730,13 @@ class AngularVelocityCoord(Generic[_Body, _RefBody, _CoordFrame]):
     def __init__(self: AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame], body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: AngularVelocityCoord[Any, Any, Any], body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> AngularVelocityCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -711,6 +784,13 @@ class Twist(Generic[_Point, _Body, _RefBody]):
     def __init__(self: Twist[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Twist[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> Twist[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Twist[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The twist of body w.r.t. ref_body, velocity reference point point|body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -740,6 +820,13 @@ class TwistCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike | None = None, *, linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> None: ...
     @overload
     def __init__(self: TwistCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike | None = None, *, linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike | None = None, *, coord: Frame[_LitCoordFrame, Any], linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike | None = None, *, coord: Frame[Any, Any], linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> TwistCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -800,6 +887,13 @@ class Force(Generic[_Body, _RefBody]):
     def __init__(self: Force[_LitBody, _LitRefBody], body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Force[Any, Any], body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody]) -> Force[_LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Force[Any, Any]:  # type: ignore[overload-cannot-match]
+        """The force on body applied by ref_body, from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -816,6 +910,13 @@ class ForceCoord(Generic[_Body, _RefBody, _CoordFrame]):
     def __init__(self: ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame], body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: ForceCoord[Any, Any, Any], body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> ForceCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The force on body applied by ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -861,6 +962,13 @@ class Torque(Generic[_Point, _Body, _RefBody]):
     def __init__(self: Torque[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Torque[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> Torque[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Torque[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The torque about point|body on body applied by ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -881,6 +989,13 @@ class TorqueCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: TorqueCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> TorqueCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -930,6 +1045,13 @@ class Wrench(Generic[_Point, _Body, _RefBody]):
     def __init__(self: Wrench[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Wrench[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> Wrench[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Wrench[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The wrench on body applied by ref_body, reference point point|body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -957,6 +1079,13 @@ class WrenchCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike | None = None, *, force: ArrayLike | None = None, torque: ArrayLike | None = None) -> None: ...
     @overload
     def __init__(self: WrenchCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike | None = None, *, force: ArrayLike | None = None, torque: ArrayLike | None = None) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike | None = None, *, coord: Frame[_LitCoordFrame, Any], force: ArrayLike | None = None, torque: ArrayLike | None = None) -> WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike | None = None, *, coord: Frame[Any, Any], force: ArrayLike | None = None, torque: ArrayLike | None = None) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
