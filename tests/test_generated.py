@@ -44,6 +44,7 @@ def test_stub_matches_runtime() -> None:
     """Same exports, and every stub method exists at run time with the same parameters."""
     pytest.importorskip("numpy")
     import geotypes
+    from geotypes.graph._plan import KINDS
 
     stub = _stub_classes()
     tree = ast.parse((ROOT / "stubs" / "geotypes-stubs" / "__init__.pyi").read_text("utf-8"))
@@ -64,9 +65,11 @@ def test_stub_matches_runtime() -> None:
             runtime = list(inspect.signature(getattr(cls, member)).parameters)
             if not isinstance(attr, classmethod) and runtime and runtime[0] == "self":
                 runtime = runtime[1:]
-            if member == "of" and "coord" not in params:
-                # ``of`` takes coord= at run time everywhere: where the stub has none (or
-                # not in its first overload), to refuse it with the table's message
+            by_frames = member == "of" or (name == "RelationGraph" and member in KINDS)
+            if by_frames and "coord" not in params:
+                # ``of`` and the graph's queries take coord= at run time everywhere: where
+                # the stub's first overload has none, for another overload (frames) or to
+                # refuse it with the table's message
                 runtime = [p for p in runtime if p != "coord"]
             if runtime != params:
                 problems.append(f"{name}.{member}: stub {params}, runtime {runtime}")

@@ -539,9 +539,29 @@ def stub_graph_query(method: str, relation: rules.Relation) -> list[str]:
         "    @overload",
         f"    def {method}(self, {params}) -> {exact}: ...",
         "    @overload",
-        f"    def {method}(self, {plain}) -> {loose}:  # type: ignore[overload-cannot-match]",
+        f"    def {method}(self, {plain}) -> {loose}: ...  # type: ignore[overload-cannot-match]",
+        *stub_graph_query_by_frames(method, relation),
         f'        """{doc}"""',
     ]
+
+
+def stub_graph_query_by_frames(method: str, relation: rules.Relation) -> list[str]:
+    """The query by frames (``graph.pose(tcp, base)``): the mapping of ``of``, the last
+    overload (which carries the docstring) Any in every slot."""
+    mapping = rules.FRAME_MAPPINGS[relation.name]
+    lines: list[str] = []
+    variants = [("literal", c) for c in _of_coord_variants(mapping)]
+    variants.append(("str", mapping.coord in ("default", "required")))
+    for variant, coord in variants:
+        frames, args = frame_params(mapping, variant, coord=coord)
+        params = ["self", *(f"{o}: {frames[o]}" for o in mapping.frames), "/"]
+        if coord:
+            default = " = ..." if variant == "str" and mapping.coord == "default" else ""
+            params += ["*", f"coord: {frames['coord']}{default}"]
+        sig = f"    def {method}({', '.join(params)}) -> {generic(relation.name, args)}:"
+        sig += " ..." if variant == "literal" else "  # type: ignore[overload-cannot-match]"
+        lines += ["    @overload", sig]
+    return lines
 
 
 def stub_graph() -> list[str]:

@@ -16,7 +16,7 @@ name, the right side the *expected* one.
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Final, NamedTuple
 
@@ -51,6 +51,7 @@ __all__ = [
     "format_frame_count_error",
     "format_frame_kind_error",
     "format_frame_name_error",
+    "format_graph_count_error",
     "format_kind_error",
     "format_name_error",
     "format_unchecked",
@@ -1256,6 +1257,16 @@ def _frame_mapping(row: Relation) -> FrameMapping:
 FRAME_MAPPINGS: Final[dict[str, FrameMapping]] = {
     name: _frame_mapping(row) for name, row in RELATIONS.items()
 }
+
+
+GRAPH_COUNT: Final = "{operation}: {count} names expected ({slots}), given {given}"
+
+
+def format_graph_count_error(operation: str, slots: Sequence[str], given: int) -> str:
+    """The message for a graph query given too few or too many names (long form)."""
+    return GRAPH_COUNT.format(
+        operation=operation, count=len(slots), slots=", ".join(slots), given=given
+    )
 
 
 def format_frame_kind_error(operation: str, param: str, got: str) -> str:

@@ -14,14 +14,15 @@ import functools
 from collections.abc import Callable
 
 from mypy.nodes import ARG_STAR, ARG_STAR2
-from mypy.plugin import MethodContext
-from mypy.types import Instance, Type, get_proper_type
+from mypy.plugin import MethodContext, MethodSigContext
+from mypy.types import CallableType, Instance, Type, get_proper_type
 
 from geotypes.graph._plan import KINDS
 from geotypes.rules import RELATIONS, Relation
 from geotypes_mypy._construct import constructed
+from geotypes_mypy._frames import frame_query, is_frame_query, loosen_frame_queries
 
-__all__ = ["GRAPH", "graph_query"]
+__all__ = ["GRAPH", "graph_query", "graph_query_signature"]
 
 #: The fully qualified name of the graph class (as the stubs define it).
 GRAPH = "geotypes.RelationGraph"
@@ -31,6 +32,8 @@ QUERIES = {method: kind + "Coord" for method, kind in KINDS.items()}
 
 
 def _query_result(method: str, relation: Relation, ctx: MethodContext) -> Type:
+    if is_frame_query(ctx):  # graph.pose(tcp, base): the same mapping as PoseCoord.of
+        return frame_query(method, relation.name, ctx)
     default = get_proper_type(ctx.default_return_type)
     if not isinstance(default, Instance) or len(default.args) != len(relation.slots):
         return ctx.default_return_type
@@ -53,3 +56,11 @@ def graph_query(fullname: str) -> Callable[[MethodContext], Type] | None:
     if owner != GRAPH or method not in QUERIES:
         return None
     return functools.partial(_query_result, method, RELATIONS[QUERIES[method]])
+
+
+def graph_query_signature(fullname: str) -> Callable[[MethodSigContext], CallableType] | None:
+    """The signature hook of ``RelationGraph.<query>``: its items by frames loosened."""
+    owner, _, method = fullname.rpartition(".")
+    if owner != GRAPH or method not in QUERIES:
+        return None
+    return functools.partial(loosen_frame_queries, QUERIES[method])

@@ -35,8 +35,9 @@ from geotypes_mypy._construct import (
     loosen_constructor,
     loosen_constructor_method,
 )
+from geotypes_mypy._frames import FRAME, built_of, frame_constructed, loosen_frame, loosen_of
 from geotypes_mypy._functions import HookContext, UserFunctions
-from geotypes_mypy._graph import graph_query
+from geotypes_mypy._graph import graph_query, graph_query_signature
 from geotypes_mypy._operations import (
     ARRAY_OPERATORS,
     PACKAGE,
@@ -119,6 +120,12 @@ def _class_reference(relation: Relation, ctx: AttributeContext) -> Type:
     expression, and the call one signature (see ``_construct.loosen_constructor_method``)."""
     class_reference_any_expr(ctx.api, ctx.context)
     return loosen_constructor_method(relation, ctx)
+
+
+def _frames_reference(relation: str, ctx: AttributeContext) -> Type:
+    """``PoseCoord.of``: no ``Any`` expression, and the call one loose signature."""
+    class_reference_any_expr(ctx.api, ctx.context)
+    return loosen_of(relation, ctx)
 
 
 def _default_attribute(ctx: AttributeContext) -> Type:
@@ -209,6 +216,8 @@ class GeotypesPlugin(Plugin):
             if op is None:
                 return None
             return _guarded(functools.partial(self._of_call, op), _default_return, op.label)
+        if fullname == FRAME:
+            return _guarded(frame_constructed, _default_return, "Frame(...)")
         if fullname == PARTIAL:
             hook = partial_hook()
             return _guarded(hook, _default_return, "functools.partial") if hook else None
@@ -271,6 +280,8 @@ class GeotypesPlugin(Plugin):
                 _default_function_signature,
                 op.label,
             )
+        if fullname == FRAME:
+            return _guarded(loosen_frame, _default_function_signature, "Frame(...)")
         relation = self._constructed_relation(fullname)
         if relation is None:  # a user's function or class: see ``_functions``
             return self.user_functions.signature_hook(fullname)
@@ -283,6 +294,9 @@ class GeotypesPlugin(Plugin):
     def get_method_signature_hook(
         self, fullname: str
     ) -> Callable[[MethodSigContext], CallableType] | None:
+        query = graph_query_signature(fullname)
+        if query is not None:  # RelationGraph.pose(frame, ref) and the other queries
+            return _guarded(query, _default_signature, fullname.rpartition(".")[2])
         op = self._operation(fullname)
         if op is None:
             return self.user_functions.signature_hook(fullname)
@@ -294,6 +308,10 @@ class GeotypesPlugin(Plugin):
         if op is None:
             class_fullname, _, method = fullname.rpartition(".")
             relation = self._relation_of(class_fullname)
+            if method == "of" and relation is not None:
+                return _guarded(
+                    functools.partial(_frames_reference, relation), _default_attribute, fullname
+                )
             if method in CONSTRUCTOR_METHODS and relation is not None:
                 return _guarded(
                     functools.partial(_class_reference, RELATIONS[relation]),
@@ -318,6 +336,12 @@ class GeotypesPlugin(Plugin):
         if op is not None:
             return _guarded(functools.partial(operation_result, op), _default_return, op.label)
         class_fullname, _, method = fullname.rpartition(".")
+        if method == "of":
+            relation = self._relation_of(class_fullname)
+            if relation is not None:
+                return _guarded(
+                    functools.partial(built_of, relation), _default_return, f"{relation}.of"
+                )
         if method in CONSTRUCTOR_METHODS:
             relation = self._relation_of(class_fullname)
             if relation is not None:
@@ -334,6 +358,8 @@ class GeotypesPlugin(Plugin):
         op = OPERATIONS.get((relation, method))
         if op is not None:
             check: Callable[[MethodContext], Type] = functools.partial(operation_result, op)
+        elif method == "of":
+            check = functools.partial(built_of, relation)
         elif method in CONSTRUCTOR_METHODS:
             check = _constructor(RELATIONS[relation])
         else:
@@ -365,7 +391,7 @@ class GeotypesPlugin(Plugin):
         self, fullname: str
     ) -> Callable[[ClassDefContext], None] | None:
         """The relation classes' names are covariant for mypy (see ``_variance``)."""
-        if fullname not in _RELATION_FULLNAMES:
+        if fullname not in _RELATION_FULLNAMES and fullname != FRAME:
             return None
         return covariant_names
 

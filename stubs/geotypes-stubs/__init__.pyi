@@ -1173,47 +1173,85 @@ class RelationGraph:
     @overload
     def position(self, point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def position(self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str) -> PositionCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def position(self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str) -> PositionCoord[Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def position(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any] = ...) -> PositionCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def orientation(self, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...
     @overload
-    def orientation(self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str) -> OrientationCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def orientation(self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str) -> OrientationCoord[Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def orientation(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /) -> OrientationCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...
+    @overload
+    def orientation(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /) -> OrientationCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def pose(self, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...
     @overload
-    def pose(self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def pose(self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def pose(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /) -> PoseCoord[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...
+    @overload
+    def pose(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def linear_velocity(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def linear_velocity(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearVelocityCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def linear_velocity(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearVelocityCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def linear_velocity(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def linear_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> LinearVelocityCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def angular_velocity(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def angular_velocity(self, body: str, ref_body: str, coord_frame: str) -> AngularVelocityCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def angular_velocity(self, body: str, ref_body: str, coord_frame: str) -> AngularVelocityCoord[Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def angular_velocity(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def angular_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> AngularVelocityCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def twist(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def twist(self, point: str, body: str, ref_body: str, coord_frame: str) -> TwistCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def twist(self, point: str, body: str, ref_body: str, coord_frame: str) -> TwistCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def twist(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def twist(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> TwistCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def force(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def force(self, body: str, ref_body: str, coord_frame: str) -> ForceCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def force(self, body: str, ref_body: str, coord_frame: str) -> ForceCoord[Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def force(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def force(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> ForceCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The force on body applied by ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def torque(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def torque(self, point: str, body: str, ref_body: str, coord_frame: str) -> TorqueCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def torque(self, point: str, body: str, ref_body: str, coord_frame: str) -> TorqueCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def torque(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def torque(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> TorqueCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def wrench(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def wrench(self, point: str, body: str, ref_body: str, coord_frame: str) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def wrench(self, point: str, body: str, ref_body: str, coord_frame: str) -> WrenchCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def wrench(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def wrench(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
     def plan(self, kind: str, *names: str, **named: str) -> Any:
         """The derivation of a query, as names-only steps."""

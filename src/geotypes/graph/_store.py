@@ -23,7 +23,7 @@ import numpy as np
 
 from geotypes import _relations, rules
 from geotypes._relation import CoordRelation, Relation
-from geotypes.graph import _plan
+from geotypes.graph import _frames, _plan
 from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
 from geotypes.graph._errors import (
     GraphAttachmentError,
@@ -442,9 +442,7 @@ class RelationGraph:
         if len(names) != len(slots):
             pin = rules.RELATIONS[relation].pinned
             asked = [s for s in slots if pin is None or s != pin[0]]  # the pinned frame is implied
-            raise TypeError(
-                f"{operation}: {len(asked)} names expected ({', '.join(asked)}), given {len(names)}"
-            )
+            raise TypeError(rules.format_graph_count_error(operation, asked, len(names)))
         for slot, name in zip(slots, names, strict=True):
             _check_name(operation, slot, name)
         return self._plans().plan(kind, names, operation)
@@ -503,6 +501,8 @@ class RelationGraph:
     def plan(self, kind: str, *names: str, **named: str) -> Plan:
         """The derivation of a query (names-only steps); see ``explain`` for code."""
         coordinate = bool(self._index.coordinate)
+        relation = _plan.query_kind(kind, coordinate)
+        names, named = _frames.names_by_frames(kind, relation, names, named)  # frames: long
         return self._plan_of(
             kind, _pinned_names(kind, _names_of(kind, names, named, self), coordinate)
         )
@@ -844,21 +844,15 @@ def _residual(
 def _install_queries() -> None:
     """One method per query kind, its parameters the slot names (pinned frames dropped)."""
     for kind, semantic in _plan.KINDS.items():
-        slots = list(rules.RELATIONS[semantic + "Coord"].slots)
-        if rules.RELATIONS[semantic + "Coord"].pinned:
-            slots.remove("coord_frame")
-        params = ", ".join(slots)
-        names = ", ".join(slots) + ","
-        if rules.RELATIONS[semantic + "Coord"].pinned:
-            names += f" {slots[-2]},"
-        source = f"def {kind}(self, {params}):\n    return self._query({kind!r}, ({names}))\n"
-        namespace: dict[str, Any] = {}
+        source = _frames.query_source(kind, semantic + "Coord")  # long names, or frames
+        namespace: dict[str, Any] = dict(_frames.NAMESPACE)
         exec(compile(source, f"<geotypes graph {kind}>", "exec"), namespace)
         method = namespace[kind]
         method.__qualname__ = f"RelationGraph.{kind}"
         method.__doc__ = (
             f"The {rules.RELATIONS[semantic + 'Coord'].summary}, derived from the stored "
-            "relations (names in slot order; keywords are slot names)."
+            "relations (names in slot order; keywords are slot names; or frames, as "
+            f"{semantic}Coord.of takes them)."
         )
         setattr(RelationGraph, kind, method)
 
