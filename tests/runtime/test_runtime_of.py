@@ -131,7 +131,7 @@ def test_a_name_instead_of_a_frame_is_geo_kind(row: rules.Relation) -> None:
 
 def test_coord_not_a_frame() -> None:
     with pytest.raises(SemanticError, match="the argument 'coord' must be a Frame, given str"):
-        geotypes.TwistCoord.of(F, R, np.zeros(6), coord="c")
+        geotypes.TwistCoord.of(F, R, np.zeros(6), coord="c")  # type: ignore[geo-kind]
 
 
 def test_twist_and_wrench_parts() -> None:
@@ -149,7 +149,7 @@ def test_frame_without_body_is_its_own_body() -> None:
 
 def test_wrong_count_of_frames() -> None:
     with pytest.raises(TypeError):
-        geotypes.PoseCoord.of(F, np.eye(4))  # type: ignore[call-overload]
+        geotypes.PoseCoord.of(F, np.eye(4))  # type: ignore[call-arg, geo-kind]
 
 
 def test_pinned_numbers_still_validated() -> None:
