@@ -14,7 +14,16 @@ the same messages. The fix: ``flange_wrt_camera.inverse().compose(...)``.
 import numpy as np
 from numpy.typing import NDArray
 
-from geotypes import PoseCoord, PositionCoord
+from geotypes import Frame, PoseCoord, PositionCoord
+
+# The frames: an origin and axes under one name, fixed to a body.
+WORLD = Frame("w", "World")
+BASE = Frame("b", "Base")
+LINK1 = Frame("j1", "Link1")
+LINK2 = Frame("j2", "Link2")
+FLANGE = Frame("f", "Flange")
+CAMERA = Frame("c", "Camera")
+CUP = Frame("cup", "Cup")
 
 
 def homogeneous(axis: str, angle: float, offset: tuple[float, float, float]) -> NDArray[np.float64]:
@@ -31,33 +40,20 @@ def homogeneous(axis: str, angle: float, offset: tuple[float, float, float]) -> 
 
 
 # The robot's base, bolted to the floor 1 m along x of the world frame.
-base_wrt_world = PoseCoord(
-    "b", "b", "Base", "w", "w", "World", "w", homogeneous("z", 0.0, (1.0, 0.0, 0.0))
-)
+base_wrt_world = PoseCoord.of(BASE, WORLD, homogeneous("z", 0.0, (1.0, 0.0, 0.0)))
 
 # Forward kinematics for the joint angles read from the encoders (radians).
 q1, q2, q3 = np.pi / 6, -np.pi / 8, np.pi / 3
-link1_wrt_base = PoseCoord(
-    "j1", "j1", "Link1", "b", "b", "Base", "b", homogeneous("z", q1, (0.0, 0.0, 0.30))
-)
-link2_wrt_link1 = PoseCoord(
-    "j2", "j2", "Link2", "j1", "j1", "Link1", "j1", homogeneous("y", q2, (0.0, 0.0, 0.20))
-)
-flange_wrt_link2 = PoseCoord(
-    "f", "f", "Flange", "j2", "j2", "Link2", "j2", homogeneous("y", q3, (0.45, 0.0, 0.0))
-)
+link1_wrt_base = PoseCoord.of(LINK1, BASE, homogeneous("z", q1, (0.0, 0.0, 0.30)))
+link2_wrt_link1 = PoseCoord.of(LINK2, LINK1, homogeneous("y", q2, (0.0, 0.0, 0.20)))
+flange_wrt_link2 = PoseCoord.of(FLANGE, LINK2, homogeneous("y", q3, (0.45, 0.0, 0.0)))
 flange_wrt_base = flange_wrt_link2.compose(link2_wrt_link1).compose(link1_wrt_base)
 flange_wrt_world = flange_wrt_base.compose(base_wrt_world)
 
 # Hand-eye calibration, as the toolbox reports it: the flange w.r.t. the camera.
-flange_wrt_camera = PoseCoord(
-    "f",
-    "f",
-    "Flange",
-    "c",
-    "c",
-    "Camera",
-    "c",
+flange_wrt_camera = PoseCoord.of(
+    FLANGE,
+    CAMERA,
     [[0.0, 0.0, -1.0, 0.04], [0.0, 1.0, 0.0, 0.0], [1.0, 0.0, 0.0, -0.05], [0.0, 0.0, 0.0, 1.0]],
 )
 # The mistake: used as if it were the camera w.r.t. the flange.
@@ -66,7 +62,7 @@ camera_wrt_world = flange_wrt_camera.compose(
 )
 
 # The camera sees the cup's centre 0.6 m ahead, slightly left of and below its point.
-cup_wrt_camera = PositionCoord("cup", "Cup", "c", "Camera", "c", [-0.05, 0.10, 0.60])
+cup_wrt_camera = PositionCoord.of(CUP, CAMERA, [-0.05, 0.10, 0.60])  # in the camera's frame
 
 # Where is the cup in the world? Map the measurement through the camera's pose.
 cup_wrt_world = camera_wrt_world.transform(cup_wrt_camera)
