@@ -15,7 +15,7 @@ import numpy as np
 from typing_extensions import LiteralString
 
 import geotypes
-from geotypes import PoseCoord
+from geotypes import Frame, PoseCoord
 
 Child = TypeVar("Child", bound=LiteralString)
 Parent = TypeVar("Parent", bound=LiteralString)
@@ -56,7 +56,7 @@ def dh_link(
         [0.0, sa, ca, row.d],
         [0.0, 0.0, 0.0, 1.0],
     ]
-    return PoseCoord(child, child, child, parent, parent, parent, parent, matrix)
+    return PoseCoord.of(Frame(child), Frame(parent), matrix)  # a frame per link body
 
 
 @geotypes.checked
@@ -78,6 +78,6 @@ flange_in_base = (
 )
 # The tool centre point, 0.15 m along the flange's z axis.
 TOOL = [[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.15], [0.0, 0.0, 0.0, 1.0]]
-tcp_in_flange = PoseCoord("tcp", "tcp", "tool", "wrist3", "wrist3", "wrist3", "wrist3", TOOL)
+tcp_in_flange = PoseCoord.of(Frame("tcp", "tool"), Frame("wrist3"), TOOL)
 tcp_in_base = tcp_in_flange.compose(flange_in_base)
 command(tcp_in_base)

@@ -1,19 +1,25 @@
 """Wheel odometry, with the twist taken at the wrong point.
 
-Same robot as odometry.py, but the pose tracked is that of the robot's base
-point b (its ``base_link``, 0.10 m ahead of the wheel axle), while the wheel
-encoders give the twist at c, midway between the wheels. A twist is tied to its
-velocity reference point: at c it is not a body twist of the pose of b (nor a
-mixed or a spatial one), so ``PoseCoord.integrate`` has no formula for it. mypy
-with the geotypes plugin rejects the call, naming the three forms it accepts;
-run anyway, it raises the same message on the first step. The fix: move the
-twist to b first, ``body_twist.change_point(b_wrt_c)`` with
-``b_wrt_c = PositionCoord("b", "Robot", "c", "Robot", "r", [0.10, 0.0, 0.0])``.
+Same robot as odometry.py, but the pose tracked is that of the robot's frame
+``BASE_LINK`` (0.10 m ahead of the wheel axle, axes aligned), while the wheel
+encoders give the twist at the axle's frame ``AXLE``, midway between the wheels,
+in its axes. A twist is tied to its velocity reference point: at the axle it is
+not a body twist of the pose of base_link (nor a mixed or a spatial one), so
+``PoseCoord.integrate`` has no formula for it. mypy with the geotypes plugin
+rejects the call, naming the three forms it accepts; run anyway, it raises the
+same message on the first step. The fix: move the twist to base_link first,
+``body_twist.change_point(PositionCoord.of(BASE_LINK, AXLE, [0.10, 0.0, 0.0]))``,
+then express it in base_link's axes, ``.change_coordinate_frame(axle_wrt_base_link)``
+with ``axle_wrt_base_link = OrientationCoord.of(AXLE, BASE_LINK, np.eye(3))``.
 """
 
 import numpy as np
 
-from geotypes import PoseCoord, TwistCoord
+from geotypes import Frame, PoseCoord, TwistCoord
+
+AXLE = Frame("axle", "Robot")
+BASE_LINK = Frame("base_link", "Robot")
+WORLD = Frame("w", "World")
 
 WHEEL_RADIUS = 0.05  # m
 TRACK = 0.40  # m, between the wheels
@@ -21,10 +27,10 @@ LEFT, RIGHT = 7.5, 12.5  # wheel speeds, rad/s: a left turn
 
 v = WHEEL_RADIUS * (RIGHT + LEFT) / 2  # 0.5 m/s
 w = WHEEL_RADIUS * (RIGHT - LEFT) / TRACK  # 0.625 rad/s: a circle of radius 0.8 m
-body_twist = TwistCoord("c", "Robot", "World", "r", linear=[v, 0.0, 0.0], angular=[0.0, 0.0, w])
+body_twist = TwistCoord.of(AXLE, WORLD, linear=[v, 0.0, 0.0], angular=[0.0, 0.0, w], coord=AXLE)
 
-# The base point b starts at the world's origin, heading along its x axis.
-pose = PoseCoord("b", "r", "Robot", "o", "w", "World", "w", np.eye(4))
+# base_link starts at the world's origin, heading along its x axis.
+pose = PoseCoord.of(BASE_LINK, WORLD, np.eye(4))
 
 duration = (np.pi / 2) / w  # a quarter turn
 steps = 500

@@ -10,13 +10,24 @@ graph stores each relation once, with its provenance, and derives:
 3. the sensed wrench at the tool tip, in the world frame;
 4. the power of that wrench on the tool's motion w.r.t. the part.
 
-Every query is typed by the plugin from its literal names, so the operations on
+Relations are built from frames (``PoseCoord.of(SENSOR, FLANGE, T)``) and the graph is
+asked by frames too (``cell.pose(PART, TCP)``, ``cell.twist(TCP, PART, coord=WORLD)``).
+Every query is typed by the plugin from its frames' literal names, so the operations on
 its result are checked like any other (see robot_cell_mistake.py).
 """
 
 import numpy as np
 
-from geotypes import PoseCoord, RelationGraph, TwistCoord, WrenchCoord
+from geotypes import Frame, PoseCoord, RelationGraph, TwistCoord, WrenchCoord
+
+WORLD = Frame("w", "World")
+BASE = Frame("base", "Base")
+FLANGE = Frame("fl", "Flange")
+SENSOR = Frame("s", "Tool")  # the sensor's origin and axes, fixed to the Tool
+TCP = Frame("tcp", "Tool")
+CAMERA = Frame("cam", "Camera")
+TABLE = Frame("table", "Table")
+PART = Frame("part", "Part")
 
 
 def transform(rotation_z: float, translation: list[float]) -> np.ndarray:
@@ -33,58 +44,36 @@ def build() -> RelationGraph:
     cell = RelationGraph()
     cell.attach("Tool", points=["s", "tcp"], orientation_frames=["s", "tcp"])
     cell.add(
-        PoseCoord("base", "base", "Base", "w", "w", "World", "w", transform(0.0, [0.0, 0.0, 0.8])),
+        PoseCoord.of(BASE, WORLD, transform(0.0, [0.0, 0.0, 0.8])),
         static=True,
         source="cell layout",
     )
     cell.add(
-        PoseCoord(
-            "fl",
-            "fl",
-            "Flange",
-            "base",
-            "base",
-            "Base",
-            "base",
-            transform(np.pi / 2, [0.4, 0.1, 0.5]),
-        ),
+        PoseCoord.of(FLANGE, BASE, transform(np.pi / 2, [0.4, 0.1, 0.5])),
         source="forward kinematics",
     )
     cell.add(
-        PoseCoord("s", "s", "Tool", "fl", "fl", "Flange", "fl", transform(0.0, [0.0, 0.0, 0.05])),
+        PoseCoord.of(SENSOR, FLANGE, transform(0.0, [0.0, 0.0, 0.05])),
         static=True,
         source="tool drawing",
     )
     cell.add(
-        PoseCoord("tcp", "tcp", "Tool", "s", "s", "Tool", "s", transform(0.0, [0.0, 0.0, 0.12])),
+        PoseCoord.of(TCP, SENSOR, transform(0.0, [0.0, 0.0, 0.12])),
         static=True,
         source="tool drawing",
     )
     cell.add(
-        PoseCoord(
-            "cam", "cam", "Camera", "w", "w", "World", "w", transform(np.pi, [1.0, 0.0, 2.0])
-        ),
+        PoseCoord.of(CAMERA, WORLD, transform(np.pi, [1.0, 0.0, 2.0])),
         static=True,
         source="hand-eye calibration 2026-03",
     )
     cell.add(
-        PoseCoord(
-            "table", "table", "Table", "w", "w", "World", "w", transform(0.0, [0.6, 0.0, 0.7])
-        ),
+        PoseCoord.of(TABLE, WORLD, transform(0.0, [0.6, 0.0, 0.7])),
         static=True,
         source="cell layout",
     )
     cell.add(
-        PoseCoord(
-            "part",
-            "part",
-            "Part",
-            "cam",
-            "cam",
-            "Camera",
-            "cam",
-            transform(0.3, [-0.45, -0.05, 1.2]),
-        ),
+        PoseCoord.of(PART, CAMERA, transform(0.3, [-0.45, -0.05, 1.2])),
         source="camera detection",
     )
     cell.rigid("Tool", "Flange")
@@ -92,22 +81,20 @@ def build() -> RelationGraph:
     cell.rigid("Table", "World")
     cell.rigid("Part", "Table")
     cell.add(
-        TwistCoord(
-            "fl", "Flange", "Base", "base", linear=[0.05, 0.0, 0.0], angular=[0.0, 0.0, 0.2]
-        ),
+        TwistCoord.of(FLANGE, BASE, linear=[0.05, 0.0, 0.0], angular=[0.0, 0.0, 0.2], coord=BASE),
         source="joint velocities and the arm's Jacobian",
     )
     cell.add(
-        WrenchCoord("s", "Tool", "Part", "s", force=[0.0, 1.5, -12.0], torque=[0.1, 0.0, 0.0]),
+        WrenchCoord.of(SENSOR, PART, force=[0.0, 1.5, -12.0], torque=[0.1, 0.0, 0.0], coord=SENSOR),
         source="force-torque sensor",
     )
     return cell
 
 
 cell = build()
-part_in_gripper = cell.pose("part", "part", "Part", "tcp", "tcp", "Tool")
-tip_twist = cell.twist("tcp", "Tool", "Part", "w")
-tip_wrench = cell.wrench("tcp", "Tool", "Part", "w")
+part_in_gripper = cell.pose(PART, TCP)
+tip_twist = cell.twist(TCP, PART, coord=WORLD)
+tip_wrench = cell.wrench(TCP, PART, coord=WORLD)
 power = tip_twist.power(tip_wrench)
 
 if __name__ == "__main__":
@@ -117,4 +104,4 @@ if __name__ == "__main__":
     print("sensed wrench at the tool tip, in [w]:   ", np.asarray(tip_wrench))
     print(f"power of the contact on the tool: {power:.3f} W")
     print()
-    print(cell.explain("twist", "tcp", "Tool", "Part", "w"))
+    print(cell.explain("twist", TCP, PART, coord=WORLD))

@@ -9,14 +9,19 @@ the same message.
 
 import numpy as np
 
-from geotypes import PoseCoord, RelationGraph
+from geotypes import Frame, PoseCoord, RelationGraph
+
+BASE = Frame("base", "Base")
+FLANGE = Frame("fl", "Flange")
+TCP = Frame("tcp", "Tool")
+PART = Frame("part", "Part")
 
 cell = RelationGraph()
-cell.add(PoseCoord("fl", "fl", "Flange", "base", "base", "Base", "base", np.eye(4)))
-cell.add(PoseCoord("tcp", "tcp", "Tool", "fl", "fl", "Flange", "fl", np.eye(4)))
-cell.add(PoseCoord("part", "part", "Part", "fl", "fl", "Flange", "fl", np.eye(4)))
+cell.add(PoseCoord.of(FLANGE, BASE, np.eye(4)))
+cell.add(PoseCoord.of(TCP, FLANGE, np.eye(4)))
+cell.add(PoseCoord.of(PART, FLANGE, np.eye(4)))
 
-in_gripper = cell.pose("part", "part", "Part", "tcp", "tcp", "Tool")
-flange = cell.pose("fl", "fl", "Flange", "base", "base", "Base")
+in_gripper = cell.pose(PART, TCP)
+flange = cell.pose(FLANGE, BASE)
 in_base = in_gripper.compose(flange)  # expect: geo-point, geo-orientation-frame, geo-body
 print(in_base)

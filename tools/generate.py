@@ -577,6 +577,10 @@ def stub_graph() -> list[str]:
         "    ) -> None: ...",
         "",
         "",
+        "# A name of a derivation's query, or a frame (its mapping as the queries').",
+        "_Name: TypeAlias = str | Frame[Any, Any]",
+        "",
+        "",
         "class RelationGraph:",
         '    """Relations between rigid bodies, stored once and derived on demand."""',
         "    strict: bool",
@@ -603,11 +607,11 @@ def stub_graph() -> list[str]:
     for method, name in GRAPH_QUERIES.items():
         lines += stub_graph_query(method, rules.RELATIONS[name])
     lines += [
-        "    def plan(self, kind: str, *names: str, **named: str) -> Any:",
+        "    def plan(self, kind: str, *names: _Name, **named: _Name) -> Any:",
         '        """The derivation of a query, as names-only steps."""',
-        "    def derivable(self, kind: str, *names: str, **named: str) -> bool:",
+        "    def derivable(self, kind: str, *names: _Name, **named: _Name) -> bool:",
         '        """Whether the query can be derived."""',
-        "    def explain(self, kind: str, *names: str, **named: str) -> str:",
+        "    def explain(self, kind: str, *names: _Name, **named: _Name) -> str:",
         '        """The derivation of a query as geotypes code that type-checks and runs."""',
         "    def check(self) -> list[Any]:",
         '        """Every diagnostic of the graph."""',
@@ -833,6 +837,42 @@ def graph_codes_table() -> str:
     return table(("code", "RelationGraph refuses when"), rows)
 
 
+FRAMES_DOC = ROOT / "docs" / "frames.md"
+
+_FRAME_FIELD = {"name": "{}", "body": "{}.body"}
+_FRAME_ARG = {"frame": "f", "ref": "r", "coord": "coord"}
+_COORD_WORDS = {
+    "none": "no coordinate frame",
+    "pinned": "pinned: `r` (no parameter)",
+    "default": "`coord=` (a Frame), default `r`",
+    "required": "`coord=` (a Frame), **required**",
+}
+
+
+def frames_table() -> str:
+    """The mapping of ``of`` (rules.FRAME_MAPPINGS): the name each slot takes from frames."""
+    rows = []
+    for name, mapping in rules.FRAME_MAPPINGS.items():
+        relation = rules.RELATIONS[name]
+        numbers = ", numbers" if relation.coordinate else ""
+        coord = ", coord=..." if mapping.coord in ("default", "required") else ""
+        call = f"{name}.of({', '.join(_FRAME_ARG[f] for f in mapping.frames)}{numbers}{coord})"
+        slots = ", ".join(
+            f"{slot} = {_FRAME_FIELD[field].format(_FRAME_ARG[operand])}"
+            for slot, (operand, field) in zip(relation.slots, mapping.sources, strict=True)
+        )
+        rows.append((code(call), slots, _COORD_WORDS[mapping.coord]))
+    return table(("call", "names of the relation", "coordinate frame"), rows)
+
+
+def render_frames_doc(current: str) -> str:
+    """docs/frames.md with its generated table replaced."""
+    name = "frames"
+    block = f"{begin(name)}\n{frames_table()}\n{end(name)}"
+    pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
+    return pattern.sub(lambda _: block, current, count=1)
+
+
 SECTIONS = {"relations": relations_table, "operations": operations_table, "codes": codes_table}
 SECTIONS["graph_codes"] = graph_codes_table
 
@@ -879,6 +919,11 @@ def outputs() -> list[Output]:
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
         Output(README, render_readme(readme)),
+        *(
+            [Output(FRAMES_DOC, render_frames_doc(FRAMES_DOC.read_text(encoding="utf-8")))]
+            if FRAMES_DOC.exists()
+            else []
+        ),
     ]
 
 

@@ -1148,6 +1148,10 @@ class GraphWarning(UserWarning):
     ) -> None: ...
 
 
+# A name of a derivation's query, or a frame (its mapping as the queries').
+_Name: TypeAlias = str | Frame[Any, Any]
+
+
 class RelationGraph:
     """Relations between rigid bodies, stored once and derived on demand."""
     strict: bool
@@ -1253,11 +1257,11 @@ class RelationGraph:
     @overload
     def wrench(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
-    def plan(self, kind: str, *names: str, **named: str) -> Any:
+    def plan(self, kind: str, *names: _Name, **named: _Name) -> Any:
         """The derivation of a query, as names-only steps."""
-    def derivable(self, kind: str, *names: str, **named: str) -> bool:
+    def derivable(self, kind: str, *names: _Name, **named: _Name) -> bool:
         """Whether the query can be derived."""
-    def explain(self, kind: str, *names: str, **named: str) -> str:
+    def explain(self, kind: str, *names: _Name, **named: _Name) -> str:
         """The derivation of a query as geotypes code that type-checks and runs."""
     def check(self) -> list[Any]:
         """Every diagnostic of the graph."""
