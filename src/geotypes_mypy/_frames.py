@@ -48,10 +48,10 @@ from geotypes.rules import (
     format_frame_name_error,
     format_graph_count_error,
 )
-from geotypes_mypy._arguments import by_parameter
+from geotypes_mypy._arguments import by_parameter, has_splat, too_many
 from geotypes_mypy._codes import ERROR_CODES, KIND, NAME
 from geotypes_mypy._construct import _runtime_type_name, _slot_type
-from geotypes_mypy._names import names_of
+from geotypes_mypy._names import names_of, unknown_name
 from geotypes_mypy._operations import PACKAGE
 
 __all__ = [
@@ -230,6 +230,10 @@ def loosen_of(relation: str, ctx: AttributeContext) -> Type:
 def built_of(relation: str, ctx: MethodContext) -> Type:
     """``<relation>.of(...)``: the relation typed exactly as its long form."""
     mapping = FRAME_MAPPINGS[relation]
+    if has_splat([kind for kinds in ctx.arg_kinds for kind in kinds]) or too_many(ctx):
+        # frames from a splat, or arguments mypy cannot place (it reports them): unknown
+        unknown: list[Type] = [unknown_name() for _ in RELATIONS[relation].slots]
+        return ctx.api.named_generic_type(f"{PACKAGE}.{relation}", unknown)
     given = by_parameter(ctx)
     frames = [given.get(param) for param in mapping.frames]
     args = frame_slots(mapping, f"{relation}.of", frames, given.get("coord"), ctx)

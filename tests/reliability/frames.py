@@ -91,14 +91,13 @@ def _frames(c: Chooser, count: int) -> list[tuple[str, str]]:
     from tests.reliability.programs import POOLS
 
     names = list(POOLS["point"])
-    bodies = [*POOLS["body"], "W"]
+    used: set[str] = set()
     chosen: list[tuple[str, str]] = []
     for _ in range(count):
         name = c.choice(names)
-        body = c.choice([*bodies, name.upper()])
         names.remove(name)
-        if body in bodies:
-            bodies.remove(body)
+        body = c.choice([b for b in (*POOLS["body"], "W", name.upper()) if b not in used])
+        used.add(body)
         chosen.append((name, body))
     return chosen
 
@@ -225,3 +224,36 @@ STATEMENTS = (frame_chain, frame_chain, frame_graph, frame_mistake)
 def statement(b: Builder) -> None:
     """One statement in frames (the literal program calls it now and then)."""
     b.c.choice(STATEMENTS)(b)
+
+
+#: Hostile shapes in frames (mypy must not crash on them; nothing else is asked).
+HOSTILE = (
+    "PoseCoord.of(Frame(n_str), Frame(n_any, n_union), x_any)",
+    "TwistCoord.of(Frame(n_tv), Frame('b'), x_any, coord=Frame(n_lit))",
+    "PositionCoord.of(*[Frame('a')] * 2, [0.0] * 3)",
+    "PoseCoord.of(cast_me, unann, [])",
+    "PoseCoord.of(Frame(x_opt), Frame(box), x_any)",
+    "Frame(*['a', 'b'])",
+    "Frame(**{'name': 'a'})",
+    "Pose.of(Frame('a'), Frame('b'), coord=x_any)",
+    "functools.partial(PoseCoord.of, Frame('a'))(Frame('b'), [])",
+    "[PoseCoord.of][0](Frame('a'), Frame('b'), x_any)",
+    "WrenchCoord.of(Frame(n_union, 'B'), Frame('e'), x_any, **{'coord': Frame('a')})",
+    "RelationGraph().pose(Frame(n_str), Frame('b'))",
+    "RelationGraph().twist(*[Frame('a'), Frame('b')], coord=Frame(n_any))",
+    "RelationGraph().wrench(Frame(n_tv), unann, coord=x_union)",
+    "RelationGraph().position(Frame('a'), Frame(n_lit), coord=cast_me)",
+    "RelationGraph().explain('pose', Frame(n_str), Frame('b'))",
+    "geotypes.AngularVelocityCoord.of("
+    "Frame('a') if unann else Frame('b', 'B'), Frame('c'), x_any, coord=Frame('a'))",
+    "TwistCoord.of(frame=Frame('a'), ref=Frame('b'), numbers=x_any, coord=Frame('a'))",
+    "OrientationCoord.of(Frame('a'), Frame('b'))",
+    "PoseCoord.of(Frame('a'), Frame('b'), x_any, x_any, x_any)",
+)
+
+
+def hostile_call(c: Chooser, relations: list[str]) -> str:
+    """A hostile expression in frames; sometimes ``of`` called on an earlier result."""
+    if relations and c.chance(15):
+        return f"{c.choice(relations)}.of(Frame('a'), Frame('b'), x_any)"
+    return c.choice(HOSTILE)
