@@ -306,10 +306,12 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
         combos = _covering_combinations(op, per_operand)
     reported: set[str] = set()
     results: list[Type] = []
+    any_broken = False
     for views in combos:
         views = {**views, **names}
         broken, unchecked = check_constraints(op.constraints, views)
         for violation in broken:
+            any_broken = True
             message = format_violation(
                 op,
                 op.owner,
@@ -345,6 +347,7 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
         for violation in form_unchecked:
             report_unchecked(violation)
         if form_error is not None:
+            any_broken = True
             message, code, operand = form_error
             if message not in reported:
                 reported.add(message)
@@ -358,10 +361,19 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
             results.append(_result_type(op, views, ctx))
     if not enumerated:
         results.append(_result_type(op, _merged(per_operand), ctx))
-    # A broken call still has the result its names say (each result slot from its
-    # operand, as the table defines it): not Any, which --strict's no-any-return and
-    # --disallow-any-expr would report again at a `return` or an assignment.
+    if any_broken and len(combos) == 1:
+        return _broken_result(op, ctx)
     return _union(results)
+
+
+def _broken_result(op: Operation, ctx: MethodContext) -> Type:
+    """The result of a call already reported as broken: its kind with every name
+    unknown (from the error), so that nothing after it reports again; not ``Any``
+    itself, which --strict's [no-any-return] would report at a ``return``."""
+    if op.result.kind == "float":
+        return ctx.api.named_generic_type("builtins.float", [])
+    names = [AnyType(TypeOfAny.from_error) for _ in op.result.slots]
+    return ctx.api.named_generic_type(f"{PACKAGE}.{op.result.kind}", names)
 
 
 def _covering_combinations(
