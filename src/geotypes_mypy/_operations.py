@@ -372,7 +372,7 @@ def _broken_result(op: Operation, ctx: MethodContext) -> Type:
     itself, which --strict's [no-any-return] would report at a ``return``."""
     if op.result.kind == "float":
         return ctx.api.named_generic_type("builtins.float", [])
-    names = [AnyType(TypeOfAny.from_error) for _ in op.result.slots]
+    names: list[Type] = [AnyType(TypeOfAny.from_error) for _ in op.result.slots]
     return ctx.api.named_generic_type(f"{PACKAGE}.{op.result.kind}", names)
 
 
