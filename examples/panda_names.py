@@ -7,6 +7,8 @@ do not edit, regenerate. A link L is body L, with point L and orientation frame 
 
 from typing import Final, Literal
 
+from geotypes import Frame
+
 ROBOT: Final = "panda"
 
 # Links (body, point and orientation frame names).
@@ -37,6 +39,21 @@ PANDA_HAND_JOINT: Final = "panda_hand_joint"
 PANDA_HAND_TCP_JOINT: Final = "panda_hand_tcp_joint"
 PANDA_FINGER_JOINT1: Final = "panda_finger_joint1"
 PANDA_FINGER_JOINT2: Final = "panda_finger_joint2"
+
+# The frame of each link: point and orientation frame L, fixed to body L.
+PANDA_LINK0_FRAME: Final[Frame[Literal["panda_link0"], Literal["panda_link0"]]] = Frame("panda_link0")
+PANDA_LINK1_FRAME: Final[Frame[Literal["panda_link1"], Literal["panda_link1"]]] = Frame("panda_link1")
+PANDA_LINK2_FRAME: Final[Frame[Literal["panda_link2"], Literal["panda_link2"]]] = Frame("panda_link2")
+PANDA_LINK3_FRAME: Final[Frame[Literal["panda_link3"], Literal["panda_link3"]]] = Frame("panda_link3")
+PANDA_LINK4_FRAME: Final[Frame[Literal["panda_link4"], Literal["panda_link4"]]] = Frame("panda_link4")
+PANDA_LINK5_FRAME: Final[Frame[Literal["panda_link5"], Literal["panda_link5"]]] = Frame("panda_link5")
+PANDA_LINK6_FRAME: Final[Frame[Literal["panda_link6"], Literal["panda_link6"]]] = Frame("panda_link6")
+PANDA_LINK7_FRAME: Final[Frame[Literal["panda_link7"], Literal["panda_link7"]]] = Frame("panda_link7")
+PANDA_LINK8_FRAME: Final[Frame[Literal["panda_link8"], Literal["panda_link8"]]] = Frame("panda_link8")
+PANDA_HAND_FRAME: Final[Frame[Literal["panda_hand"], Literal["panda_hand"]]] = Frame("panda_hand")
+PANDA_HAND_TCP_FRAME: Final[Frame[Literal["panda_hand_tcp"], Literal["panda_hand_tcp"]]] = Frame("panda_hand_tcp")
+PANDA_LEFTFINGER_FRAME: Final[Frame[Literal["panda_leftfinger"], Literal["panda_leftfinger"]]] = Frame("panda_leftfinger")
+PANDA_RIGHTFINGER_FRAME: Final[Frame[Literal["panda_rightfinger"], Literal["panda_rightfinger"]]] = Frame("panda_rightfinger")
 
 #: Every link name, in file order.
 LINKS: Final = (

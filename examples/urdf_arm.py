@@ -3,8 +3,11 @@
 The robot is ``panda.urdf`` (the shape of Franka Emika's Panda with its gripper).
 Its names were put in once, from the file: ``python -m geotypes.urdf names
 panda.urdf -o panda_names.py`` wrote ``panda_names.py`` beside this example, a
-module of ``Final`` literals, so every relation below has exact literal types
-and mypy checks each operation as if the names had been typed by hand.
+module of ``Final`` literals, one ``Frame`` per link and the ``Link`` type, so
+the robot is typed by its links (``UrdfModel[Link]``: a link it does not have is
+refused by mypy), every relation below has exact literal types and mypy checks
+each operation as if the names had been typed by hand. A link's frame is one
+name for its origin, its axes and its body: a query takes two frames.
 
 1. ``robot.graph(q, dq)`` holds one pose per joint (child link w.r.t. parent
    link) and one twist per moving joint; the graph derives the tool centre
@@ -19,19 +22,20 @@ from pathlib import Path
 import numpy as np
 
 from geotypes import WrenchCoord
-from geotypes.urdf import load
-from panda_names import PANDA_HAND_TCP, PANDA_LINK0
+from geotypes.urdf import UrdfModel, load
+from panda_names import PANDA_HAND_TCP, PANDA_HAND_TCP_FRAME, PANDA_LINK0, PANDA_LINK0_FRAME, Link
 
-robot = load(Path(__file__).with_name("panda.urdf"))
+robot: UrdfModel[Link] = load(Path(__file__).with_name("panda.urdf"))
 # In robot.joint_names order: the seven arm joints, then the gripper (the second
 # finger mimics the first). The "ready" pose, the fingers 2 cm open.
 q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 dq = [0.2, -0.1, 0.0, 0.3, 0.0, -0.2, 0.5, 0.0]  # rad/s (the gripper at rest)
 
 graph = robot.graph(q, dq)
-tcp = graph.pose(PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_LINK0, PANDA_LINK0, PANDA_LINK0)
-# The same forward kinematics without a graph: products of the joint transforms.
-assert np.allclose(np.asarray(tcp), np.asarray(robot.pose(PANDA_HAND_TCP, PANDA_LINK0, q)))
+tcp = robot.pose(PANDA_HAND_TCP_FRAME, PANDA_LINK0_FRAME, q)  # forward kinematics
+# The same pose derived by the graph, from the joints' poses.
+in_graph = graph.pose(PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_LINK0, PANDA_LINK0, PANDA_LINK0)
+assert np.allclose(np.asarray(tcp), np.asarray(in_graph))
 
 # The tool-tip twist w.r.t. the base, at the tool centre point, in the base frame.
 tip_twist = graph.twist(PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_LINK0, PANDA_LINK0)

@@ -13,14 +13,13 @@ from pathlib import Path
 import numpy as np
 
 from geotypes import WrenchCoord
-from geotypes.urdf import load
-from panda_names import PANDA_HAND_TCP, PANDA_LINK0
+from geotypes.urdf import UrdfModel, load
+from panda_names import PANDA_HAND_TCP, PANDA_HAND_TCP_FRAME, PANDA_LINK0_FRAME, Link
 
-robot = load(Path(__file__).with_name("panda.urdf"))
+robot: UrdfModel[Link] = load(Path(__file__).with_name("panda.urdf"))
 q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 
-graph = robot.graph(q)
-tcp = graph.pose(PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_LINK0, PANDA_LINK0, PANDA_LINK0)
+tcp = robot.pose(PANDA_HAND_TCP_FRAME, PANDA_LINK0_FRAME, q)
 
 contact = WrenchCoord(
     PANDA_HAND_TCP, PANDA_HAND_TCP, "workpiece", PANDA_HAND_TCP, force=[0.0, 0.0, -5.0], torque=[0.0] * 3

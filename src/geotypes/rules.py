@@ -15,8 +15,9 @@ name, the right side the *expected* one.
 
 from __future__ import annotations
 
+import difflib
 import hashlib
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Final, NamedTuple
 
@@ -1373,3 +1374,29 @@ GRAPH_COINCIDENT_HINT: Final = (
 def format_graph(code: str, **fields: str) -> str:
     """The message of a RelationGraph refusal ``code`` from its template."""
     return GRAPH_MESSAGES[code].format(**fields)
+
+
+# --------------------------------------------------------------------------
+# Robots (geotypes.urdf): a link the robot does not have.
+# --------------------------------------------------------------------------
+
+#: A name given as a link of a robot that has no such link: the runtime's UrdfError
+#: and the plugin's geo-name for a typed robot (``UrdfModel[Link]``) say the same.
+LINK_ERROR: Final = "{operation}: {name} is not a link of the robot{suggestion}; its links: {known}"
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """`` (did you mean "a" or "b"?)`` when known names are close to ``name``, else ''."""
+    close = difflib.get_close_matches(name, sorted(known), n=3)
+    return f" (did you mean {' or '.join(quote(c) for c in close)}?)" if close else ""
+
+
+def format_link_error(operation: str, name: str, links: Iterable[str]) -> str:
+    """The message for ``name`` given to ``operation`` as a link of a robot with ``links``."""
+    known = sorted(links)
+    return LINK_ERROR.format(
+        operation=operation,
+        name=quote(name),
+        suggestion=did_you_mean(name, known),
+        known=", ".join(quote(link) for link in known) or "none",
+    )

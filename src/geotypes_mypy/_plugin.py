@@ -50,6 +50,7 @@ from geotypes_mypy._operations import (
     super_call,
 )
 from geotypes_mypy._partial import PARTIAL, partial_hook
+from geotypes_mypy._robots import graph_method, robot_hook
 from geotypes_mypy._stored import is_super_call, stored_operation
 from geotypes_mypy._variance import covariant_names
 
@@ -304,6 +305,13 @@ class GeotypesPlugin(Plugin):
         return _guarded(functools.partial(loosen_class_attribute, op), _default_attribute, op.label)
 
     def get_method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
+        hook = self._method_hook(graph_method(fullname))
+        robot = robot_hook(fullname, hook)  # typed robots: links checked first (_robots)
+        if robot is not None:
+            return _guarded(robot, _default_return, fullname.rpartition(".")[2])
+        return hook
+
+    def _method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
         if " of " in fullname:  # a class method called on its class: "method of Class"
             return self._class_method_hook(*fullname.split(" of ", 1))
         query = graph_query(fullname)

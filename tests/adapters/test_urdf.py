@@ -364,7 +364,8 @@ def test_bad_joint_values_are_clear_errors() -> None:
     with pytest.raises(UrdfError, match=r"q has no value for joint 'panda_joint3'"):
         model.pose("panda_hand", "panda_link0", by_name)
     with pytest.raises(
-        UrdfError, match=r"'panda_han' is not a link of robot 'panda' \(did you mean"
+        UrdfError,
+        match=r'UrdfModel.pose: "panda_han" is not a link of the robot \(did you mean "panda_hand"',
     ):
         model.pose("panda_han", "panda_link0", np.zeros(8))
     with pytest.raises(UrdfError, match=r"q: joint 'panda_joint2' is not finite"):
@@ -377,7 +378,8 @@ def test_prefix_names_every_link() -> None:
     pose = model.pose("left_tool", "left_base_link", q)
     assert pose.names[0] == "left_tool"
     assert all(p.names[0].startswith("left_") for p in model.joint_poses(q).values())
-    with pytest.raises(UrdfError, match=r"link names carry the prefix 'left_'"):
+    # the links carry the prefix: the one meant is suggested
+    with pytest.raises(UrdfError, match=r'"tool" is not a link of the robot \(did you mean "left_tool"'):
         model.pose("tool", "left_base_link", q)
 
 

@@ -7,7 +7,11 @@ w.r.t. the parent link's, in the parent's; static for fixed joints) and, with
 joint velocities, one ``TwistCoord`` per movable joint (the child w.r.t. the
 parent, at the child's origin, in the child's frame; fixed joints are
 ``rigid``). ``model.pose(link, ref_link, q)`` and ``model.twist(...)`` compute
-forward kinematics directly.
+forward kinematics directly; links are given by name or by frame (the names
+module's ``..._FRAME`` constants). Typed ``robot: UrdfModel[Link] = load(path)``
+(``Link`` from the names module), mypy refuses a link the robot does not have in
+``pose``, ``twist`` and the queries of ``graph`` (a ``RobotGraph[Link]``); at run
+time the same call raises with a "did you mean".
 
 The URDF convention (ROS wiki, URDF XML specification): a joint's origin
 ``xyz``/``rpy`` is the joint frame w.r.t. the parent link, ``rpy`` about the
@@ -24,7 +28,7 @@ from __future__ import annotations
 
 from geotypes.urdf._model import Joint, Limit, Link, Mimic, UrdfError
 from geotypes.urdf._names import names_module
-from geotypes.urdf._robot import JointValues, UrdfModel, load
+from geotypes.urdf._robot import JointValues, RobotGraph, UrdfModel, load
 
 __all__ = [
     "Joint",
@@ -32,6 +36,7 @@ __all__ = [
     "Limit",
     "Link",
     "Mimic",
+    "RobotGraph",
     "UrdfError",
     "UrdfModel",
     "load",

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import keyword
 import re
+from typing import Any
 
 from geotypes.urdf._robot import UrdfModel
 
@@ -27,7 +28,7 @@ def constant_name(name: str) -> str:
     return text
 
 
-def names_module(model: UrdfModel, *, command: str = "") -> str:
+def names_module(model: UrdfModel[Any], *, command: str = "") -> str:
     """The source of the names module of ``model`` (links with the model's prefix)."""
     constants: dict[str, str] = {}
     lines_links: list[str] = []
@@ -51,6 +52,18 @@ def names_module(model: UrdfModel, *, command: str = "") -> str:
             )
         constants[constant] = name
         lines_joints.append(f"{constant}: Final = {_quote(name)}")
+    lines_frames: list[str] = []
+    for value in link_values:
+        constant = constant_name(value) + "_FRAME"
+        if constant in constants:
+            raise ValueError(
+                f"the frame of link {value!r} and {constants[constant]!r} both become the "
+                f"constant {constant}"
+            )
+        literal = f"Literal[{_quote(value)}]"
+        lines_frames.append(
+            f"{constant}: Final[Frame[{literal}, {literal}]] = Frame({_quote(value)})"
+        )
     by_value = {value: constant for constant, value in constants.items()}
     movable = list(model.joint_names)
     made = command or "python -m geotypes.urdf names"
@@ -65,6 +78,8 @@ def names_module(model: UrdfModel, *, command: str = "") -> str:
         "",
         "from typing import Final, Literal",
         "",
+        "from geotypes import Frame",
+        "",
         f"ROBOT: Final = {_quote(model.name)}",
         "",
         "# Links (body, point and orientation frame names).",
@@ -72,6 +87,9 @@ def names_module(model: UrdfModel, *, command: str = "") -> str:
         "",
         "# Joints.",
         *lines_joints,
+        "",
+        "# The frame of each link: point and orientation frame L, fixed to body L.",
+        *lines_frames,
         "",
         "#: Every link name, in file order.",
         *_block("LINKS: Final = (", [by_value[v] for v in link_values], ")"),

@@ -19,12 +19,21 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, TypeVar
+from typing import Any, Generic, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from geotypes import PoseCoord, TwistCoord, _relation, _validate
+from geotypes import (
+    Frame,
+    PoseCoord,
+    RelationGraph,
+    SemanticError,
+    TwistCoord,
+    _relation,
+    _validate,
+    rules,
+)
 from geotypes.urdf._kinematics import Kinematics, adjoint, check_shape, inverse
 from geotypes.urdf._model import (
     FREE_TYPES,
@@ -35,10 +44,7 @@ from geotypes.urdf._model import (
     parse,
 )
 
-if TYPE_CHECKING:
-    from geotypes import RelationGraph
-
-__all__ = ["JointValues", "UrdfModel", "load"]
+__all__ = ["JointValues", "RobotGraph", "UrdfModel", "load"]
 
 Array = NDArray[np.float64]
 
@@ -50,12 +56,14 @@ JointValues = Mapping[str, "float | ArrayLike"] | ArrayLike
 # stubs/geotypes-stubs/urdf/__init__.pyi; here the relation classes are the runtime's.
 _Link = TypeVar("_Link", bound=str)
 _RefLink = TypeVar("_RefLink", bound=str)
+#: The robot's link names (``UrdfModel[Link]`` with the names module's ``Link``).
+_Links = TypeVar("_Links", bound=str)
 
 #: Planar joints must move in the plane normal to their axis (checked to this).
 _PLANAR_TOLERANCE = 1e-9
 
 
-def load(source: str | Path, *, prefix: str = "") -> UrdfModel:
+def load(source: str | Path, *, prefix: str = "") -> UrdfModel[Any]:
     """The robot of a URDF file (a path) or of its XML text.
 
     ``prefix`` goes before every link name in the relations (e.g. ``"left_"``).
@@ -71,8 +79,26 @@ def _build(cls: type[Any], names: tuple[str, ...], numbers: Array) -> Any:
     return result
 
 
-class UrdfModel:
-    """A robot read from URDF: its links, joints and forward kinematics as relations."""
+class UrdfLinkError(SemanticError, UrdfError):
+    """A name given as a link the robot does not have: a ``UrdfError`` and, with the
+    plugin's code (``geo-name``) and text for a typed robot, a ``SemanticError``."""
+
+
+class RobotGraph(RelationGraph, Generic[_Links]):
+    """The ``RelationGraph`` of a robot (``UrdfModel.graph``): typed by its link names.
+
+    A graph like any other at run time (its queries refuse an unknown name with a
+    "did you mean"); typed ``RobotGraph[Link]``, the plugin refuses statically a
+    query that names a link the robot does not have.
+    """
+
+
+class UrdfModel(Generic[_Links]):
+    """A robot read from URDF: its links, joints and forward kinematics as relations.
+
+    Typed ``UrdfModel[Link]`` (``Link`` from the robot's names module), ``pose``,
+    ``twist`` and the queries of ``graph`` refuse in mypy a link it does not have.
+    """
 
     def __init__(self, source: str | Path, *, prefix: str = "") -> None:
         parsed = parse(source)
@@ -102,14 +128,29 @@ class UrdfModel:
             )
         return self.prefix + link
 
-    def _link_of(self, body: str) -> str:
-        """The link of a body name (prefix + link)."""
+    def _link_of(self, operation: str, given: str | Frame[Any, Any]) -> str:
+        """The link of a body name (prefix + link) or of a link's frame, checked.
+
+        The message is the plugin's for a typed robot (``rules.format_link_error``).
+        """
+        body = given.name if isinstance(given, Frame) else given
+        if isinstance(given, Frame) and given.body != given.name:
+            raise UrdfError(
+                f"{operation}: a link's frame is fixed to the link's body, given "
+                f"{given!r} (its body is not {rules.quote(given.name)})"
+            )
+        if not isinstance(body, str):
+            raise UrdfError(
+                f"{operation}: a link is a name or a Frame, given {type(body).__name__}"
+            )
         link = body[len(self.prefix) :] if body.startswith(self.prefix) else None
         if link is None or link not in self.links:
             known = [self.prefix + name for name in self.links]
-            raise UrdfError(
-                f"{body!r} is not a link of robot {self.name!r}{did_you_mean(body, known)}"
-                + (f" (link names carry the prefix {self.prefix!r})" if self.prefix else "")
+            raise UrdfLinkError(
+                rules.format_link_error(operation, body, known),
+                code="geo-name",
+                operation=operation,
+                given=body,
             )
         return link
 
@@ -302,8 +343,8 @@ class UrdfModel:
 
     def pose(
         self,
-        link: _Link,
-        ref_link: _RefLink,
+        link: _Link | Frame[_Link, _Link],
+        ref_link: _RefLink | Frame[_RefLink, _RefLink],
         q: JointValues,
         *,
         free: Mapping[str, object] | None = None,
@@ -311,10 +352,11 @@ class UrdfModel:
     ) -> PoseCoord:
         """The pose of link ``link``'s frame w.r.t. link ``ref_link``'s, in ``ref_link``'s.
 
-        Link names as in the relations (with the prefix). Forward kinematics by
-        products of the joint transforms, without a graph; batches for (N, n) q.
+        Link names as in the relations (with the prefix), or the links' frames
+        (``Frame(link)``). Forward kinematics by products of the joint transforms,
+        without a graph; batches for (N, n) q.
         """
-        a, b = self._link_of(link), self._link_of(ref_link)
+        a, b = self._link_of("UrdfModel.pose", link), self._link_of("UrdfModel.pose", ref_link)
         kin = self._kinematics
         down_a, down_b = kin.path(a), kin.path(b)
         shared = 0  # the joints from the root to the common ancestor cancel out
@@ -324,14 +366,15 @@ class UrdfModel:
         values = self.joint_values(q, within_limits=within_limits)
         local = kin.local(values, self._free(free), [*down_a, *down_b])
         numbers = inverse(kin.chain(local, down_b)) @ kin.chain(local, down_a)
-        names = (link, link, link, ref_link, ref_link, ref_link, ref_link)
+        c, p = self.prefix + a, self.prefix + b
+        names = (c, c, c, p, p, p, p)
         result: PoseCoord = _build(PoseCoord, names, numbers)
         return result
 
     def twist(
         self,
-        link: _Link,
-        ref_link: _RefLink,
+        link: _Link | Frame[_Link, _Link],
+        ref_link: _RefLink | Frame[_RefLink, _RefLink],
         q: JointValues,
         dq: JointValues,
         *,
@@ -343,7 +386,7 @@ class UrdfModel:
         V_child = Ad(child <- parent) V_parent + V_joint, without a graph.
         A path through a floating or planar joint has no twist: an error.
         """
-        a, b = self._link_of(link), self._link_of(ref_link)
+        a, b = self._link_of("UrdfModel.twist", link), self._link_of("UrdfModel.twist", ref_link)
         q_array = self.joint_vector(q)
         dq_array = self.joint_vector(dq, label="dq")
         _same_batch(q_array, dq_array)
@@ -368,8 +411,9 @@ class UrdfModel:
         world = kin.link_transforms(local)
         ref_in_link = inverse(world[a]) @ world[b]
         numbers = velocity[a] - adjoint(ref_in_link, velocity[b])
+        c, p = self.prefix + a, self.prefix + b
         result: TwistCoord = _build(
-            TwistCoord, (link, link, ref_link, link), np.broadcast_to(numbers, (*batch, 6)).copy()
+            TwistCoord, (c, c, p, c), np.broadcast_to(numbers, (*batch, 6)).copy()
         )
         return result
 
@@ -391,9 +435,7 @@ class UrdfModel:
         ``rigid``, so the graph derives any link's twist w.r.t. any other.
         ``into`` adds to an existing graph (e.g. with another robot's prefix).
         """
-        from geotypes import RelationGraph
-
-        graph = RelationGraph() if into is None else into
+        graph: RelationGraph = RobotGraph() if into is None else into
         poses = self.joint_poses(q, free=free, within_limits=within_limits)
         for link in self.links:
             body = self.prefix + link

@@ -7,13 +7,13 @@ can follow it; pyright asks for literal names here)."""
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, Generic, TypeVar, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from typing_extensions import LiteralString, TypeAlias
 
-from geotypes import PoseCoord, RelationGraph, TwistCoord
+from geotypes import Frame, PoseCoord, RelationGraph, TwistCoord
 
 __all__ = [
     "Joint",
@@ -21,6 +21,7 @@ __all__ = [
     "Limit",
     "Link",
     "Mimic",
+    "RobotGraph",
     "UrdfError",
     "UrdfModel",
     "load",
@@ -29,6 +30,9 @@ __all__ = [
 
 _Link = TypeVar("_Link", bound=LiteralString)
 _RefLink = TypeVar("_RefLink", bound=LiteralString)
+_Links = TypeVar("_Links", bound=str)
+_Graph = TypeVar("_Graph", bound=RelationGraph)
+_Links = TypeVar("_Links", bound=str)
 _Array: TypeAlias = NDArray[np.float64]
 
 JointValues: TypeAlias = Mapping[str, float | ArrayLike] | ArrayLike
@@ -66,14 +70,20 @@ class Joint:
     @property
     def movable(self) -> bool: ...
 
-def load(source: str | Path, *, prefix: str = "") -> UrdfModel:
+def load(source: str | Path, *, prefix: str = "") -> UrdfModel[Any]:
     """The robot of a URDF file (a path) or of its XML text."""
 
-def names_module(model: UrdfModel, *, command: str = "") -> str:
+def names_module(model: UrdfModel[Any], *, command: str = "") -> str:
     """The source of the names module of ``model``."""
 
-class UrdfModel:
-    """A robot read from URDF: its links, joints and forward kinematics as relations."""
+class RobotGraph(RelationGraph, Generic[_Links]):
+    """The RelationGraph of a robot: typed RobotGraph[Link], its queries refuse other links."""
+
+class UrdfModel(Generic[_Links]):
+    """A robot read from URDF: its links, joints and forward kinematics as relations.
+
+    Typed ``UrdfModel[Link]``, ``pose``, ``twist`` and ``graph``'s queries refuse
+    (plugin, geo-name) a link name the robot does not have."""
 
     name: str
     prefix: str
@@ -81,7 +91,7 @@ class UrdfModel:
     joints: Mapping[str, Joint]
     root: str
     joint_names: tuple[str, ...]
-    def __init__(self, source: str | Path, *, prefix: str = "") -> None: ...
+    def __init__(self: UrdfModel[Any], source: str | Path, *, prefix: str = "") -> None: ...
     def body(self, link: str) -> str: ...
     def joint_vector(self, q: JointValues, *, label: str = "q") -> _Array: ...
     def joint_values(self, q: JointValues, *, within_limits: bool = False) -> dict[str, _Array]: ...
@@ -97,6 +107,40 @@ class UrdfModel:
     def joint_twists(
         self, q: JointValues, dq: JointValues
     ) -> dict[str, TwistCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def pose(
+        self,
+        link: Frame[_Link, _Link],
+        ref_link: Frame[_RefLink, _RefLink],
+        q: JointValues,
+        *,
+        free: Mapping[str, object] | None = None,
+        within_limits: bool = False,
+    ) -> PoseCoord[_Link, _Link, _Link, _RefLink, _RefLink, _RefLink, _RefLink]:
+        """The pose of link ``link``'s frame w.r.t. ``ref_link``'s, in ``ref_link``'s."""
+    @overload
+    def pose(
+        self,
+        link: Frame[_Link, _Link],
+        ref_link: _RefLink,
+        q: JointValues,
+        *,
+        free: Mapping[str, object] | None = None,
+        within_limits: bool = False,
+    ) -> PoseCoord[_Link, _Link, _Link, _RefLink, _RefLink, _RefLink, _RefLink]:
+        """The pose of link ``link``'s frame w.r.t. ``ref_link``'s, in ``ref_link``'s."""
+    @overload
+    def pose(
+        self,
+        link: _Link,
+        ref_link: Frame[_RefLink, _RefLink],
+        q: JointValues,
+        *,
+        free: Mapping[str, object] | None = None,
+        within_limits: bool = False,
+    ) -> PoseCoord[_Link, _Link, _Link, _RefLink, _RefLink, _RefLink, _RefLink]:
+        """The pose of link ``link``'s frame w.r.t. ``ref_link``'s, in ``ref_link``'s."""
+    @overload
     def pose(
         self,
         link: _Link,
@@ -107,6 +151,40 @@ class UrdfModel:
         within_limits: bool = False,
     ) -> PoseCoord[_Link, _Link, _Link, _RefLink, _RefLink, _RefLink, _RefLink]:
         """The pose of link ``link``'s frame w.r.t. ``ref_link``'s, in ``ref_link``'s."""
+    @overload
+    def twist(
+        self,
+        link: Frame[_Link, _Link],
+        ref_link: Frame[_RefLink, _RefLink],
+        q: JointValues,
+        dq: JointValues,
+        *,
+        free: Mapping[str, object] | None = None,
+    ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
+        """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    @overload
+    def twist(
+        self,
+        link: Frame[_Link, _Link],
+        ref_link: _RefLink,
+        q: JointValues,
+        dq: JointValues,
+        *,
+        free: Mapping[str, object] | None = None,
+    ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
+        """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    @overload
+    def twist(
+        self,
+        link: _Link,
+        ref_link: Frame[_RefLink, _RefLink],
+        q: JointValues,
+        dq: JointValues,
+        *,
+        free: Mapping[str, object] | None = None,
+    ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
+        """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    @overload
     def twist(
         self,
         link: _Link,
@@ -117,6 +195,7 @@ class UrdfModel:
         free: Mapping[str, object] | None = None,
     ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
         """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    @overload
     def graph(
         self,
         q: JointValues,
@@ -124,6 +203,16 @@ class UrdfModel:
         *,
         free: Mapping[str, object] | None = None,
         within_limits: bool = False,
-        into: RelationGraph | None = None,
-    ) -> RelationGraph:
+        into: None = None,
+    ) -> RobotGraph[_Links]:
         """A RelationGraph of the robot at q: one pose per joint, twists with dq."""
+    @overload
+    def graph(
+        self,
+        q: JointValues,
+        dq: JointValues | None = None,
+        *,
+        free: Mapping[str, object] | None = None,
+        within_limits: bool = False,
+        into: _Graph,
+    ) -> _Graph: ...
