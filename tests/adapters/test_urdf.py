@@ -379,7 +379,8 @@ def test_prefix_names_every_link() -> None:
     assert pose.names[0] == "left_tool"
     assert all(p.names[0].startswith("left_") for p in model.joint_poses(q).values())
     # the links carry the prefix: the one meant is suggested
-    with pytest.raises(UrdfError, match=r'"tool" is not a link of the robot \(did you mean "left_tool"'):
+    meant = r'"tool" is not a link of the robot \(did you mean "left_tool"'
+    with pytest.raises(UrdfError, match=meant):
         model.pose("tool", "left_base_link", q)
 
 

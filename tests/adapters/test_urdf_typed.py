@@ -38,7 +38,8 @@ def test_frames_and_names_give_the_same_relations() -> None:
 def test_robot_graph_is_a_relation_graph_whose_queries_equal_forward_kinematics() -> None:
     robot = load(DATA / "panda.urdf")
     graph = robot.graph(Q, DQ)
-    assert isinstance(graph, RobotGraph) and isinstance(graph, RelationGraph)
+    assert isinstance(graph, RobotGraph)
+    assert isinstance(graph, RelationGraph)
     tcp, base = "panda_hand_tcp", "panda_link0"
     derived = graph.pose(tcp, tcp, tcp, base, base, base)
     assert np.allclose(np.asarray(derived), np.asarray(robot.pose(Frame(tcp), Frame(base), Q)))
@@ -54,7 +55,8 @@ def test_unknown_link_raises_the_plugins_text() -> None:
         robot.pose(Frame("panda_hand_tcp"), "panda_link_0", Q)
     error = caught.value
     assert isinstance(error, UrdfError)
-    assert error.code == "geo-name" and error.operation == "UrdfModel.pose"
+    assert error.code == "geo-name"
+    assert error.operation == "UrdfModel.pose"
     assert str(error).startswith(
         'UrdfModel.pose: "panda_link_0" is not a link of the robot (did you mean "panda_link0"'
     )
@@ -67,7 +69,8 @@ def test_names_module_has_one_frame_per_link(tmp_path: Path) -> None:
     path = tmp_path / "left_names.py"
     path.write_text(names_module(robot), encoding="utf-8")
     spec = importlib.util.spec_from_file_location("left_names", path)
-    assert spec is not None and spec.loader is not None
+    assert spec is not None
+    assert spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     for link in robot.links:
