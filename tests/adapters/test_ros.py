@@ -142,7 +142,9 @@ def test_twist_and_wrench_stamped_round_trips() -> None:
     assert wrench.names == ("ft_sensor", "Tool", "Workpiece", "ft_sensor")
     assert to_wrench_stamped(wrench, WrenchStamped, stamp=9) == wrench_msg
     moved = WrenchCoord("tip", "Tool", "Workpiece", "ft_sensor", np.zeros(6))
-    with pytest.raises(RosError, match=r"WrenchStamped: the message's torque is about the origin"):
+    # the message's torque is about the origin of header.frame_id: the convention, as mypy says
+    about = r"to_wrench_stamped: the coordinate frame of argument 'wrench' must equal the point"
+    with pytest.raises(RosError, match=about):
         to_wrench_stamped(moved, WrenchStamped)
 
 
@@ -168,12 +170,17 @@ def test_relations_with_other_semantics_are_refused() -> None:
         "base_link", "base_link", "base_link", "odom", "odom", "odom", "odom", np.eye(4)
     )
     in_odom = TwistCoord("base_link", "base_link", "odom", "odom", np.zeros(6))
+    # REP 105: the twist in the child's frame; the runtime says what mypy says
     with pytest.raises(
-        RosError, match=r"Odometry \(REP 105\): the twist must be .* in the child's"
-    ):
+        RosError,
+        match=r"^to_odometry: the coordinate frame of argument 'twist' must equal the point of "
+        r"argument 'pose' \(expected \"base_link\", given \"odom\"\)$",
+    ) as caught:
         to_odometry(pose, in_odom, Odometry)
+    assert caught.value.code == "geo-coord-frame"
     camera = PoseCoord("cup", "c", "Cup", "cam", "cam", "Camera", "cam", np.eye(4))
-    with pytest.raises(RosError, match=r"TransformStamped: a tf frame is one name"):
+    tf_frame = r"to_transform_stamped: the orientation frame of argument 'pose' must equal"
+    with pytest.raises(RosError, match=tf_frame):
         to_transform_stamped(camera, TransformStamped)
     batch = PoseCoord("a", "a", "a", "b", "b", "b", "b", np.tile(np.eye(4), (3, 1, 1)))
     with pytest.raises(RosError, match=r"one message holds one relation, given a batch"):

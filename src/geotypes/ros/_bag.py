@@ -14,12 +14,12 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 import numpy as np
 from numpy.typing import NDArray
 
-from geotypes import PoseCoord, TwistCoord, WrenchCoord
+from geotypes import Frame, PoseCoord, TwistCoord, WrenchCoord
 
 if TYPE_CHECKING:
     from geotypes import RelationGraph
@@ -42,10 +42,11 @@ __all__ = [
 ]
 
 Stamps = NDArray[np.int64]
+_Relation = TypeVar("_Relation")
 
 
 @dataclass(frozen=True)
-class Stamped:
+class Stamped(Generic[_Relation]):
     """A batch of relations (one set of names, N numbers) and its N stamps (ns)."""
 
     relation: Any
@@ -71,7 +72,7 @@ class TfRecord:
     """The transforms of a bag: static ones (latest each) and dynamic batches by (parent, child)."""
 
     static: dict[tuple[str, str], PoseCoord] = field(default_factory=dict)
-    dynamic: dict[tuple[str, str], Stamped] = field(default_factory=dict)
+    dynamic: dict[tuple[str, str], Stamped[PoseCoord]] = field(default_factory=dict)
 
     def graph(self, at: int | None = None) -> RelationGraph:
         """A ``RelationGraph`` of the static transforms and the latest dynamic ones.
@@ -171,7 +172,7 @@ def _messages(
             yield connection.topic, reader.deserialize(raw, connection.msgtype)
 
 
-def _batch(kind: type[Any], singles: list[Any], stamps: list[int]) -> Stamped:
+def _batch(kind: type[Any], singles: list[Any], stamps: list[int]) -> Stamped[Any]:
     order = np.argsort(np.array(stamps, dtype=np.int64), kind="stable")
     numbers = np.stack([np.asarray(singles[i]) for i in order])
     first = singles[0]
@@ -214,14 +215,24 @@ def _one_frame_pair(topic: str, seen: set[tuple[str, ...]]) -> None:
         raise RosError(f"{topic}: the messages name different frames ({pairs}); read them apart")
 
 
-def read_odometry(path: str | Path, topic: str) -> tuple[Stamped, Stamped]:
-    """(poses, twists) of a ``nav_msgs/Odometry`` topic as batches (REP 105 semantics)."""
+def read_odometry(
+    path: str | Path,
+    topic: str,
+    *,
+    parent: str | Frame[Any, Any] | None = None,
+    child: str | Frame[Any, Any] | None = None,
+) -> tuple[Stamped[PoseCoord], Stamped[TwistCoord]]:
+    """(poses, twists) of a ``nav_msgs/Odometry`` topic as batches (REP 105 semantics).
+
+    ``parent`` / ``child``, when given (frames or names), are checked against every
+    message, and type the batches.
+    """
     poses: list[PoseCoord] = []
     twists: list[TwistCoord] = []
     stamps: list[int] = []
     frames: set[tuple[str, ...]] = set()
     for _, message in _messages(path, (topic,), "nav_msgs/msg/Odometry"):
-        pose, twist = from_odometry(message)
+        pose, twist = from_odometry(message, parent=parent, child=child)
         poses.append(pose)
         twists.append(twist)
         stamps.append(stamp_of(message))
@@ -234,7 +245,7 @@ def read_odometry(path: str | Path, topic: str) -> tuple[Stamped, Stamped]:
 
 def read_wrenches(
     path: str | Path, topic: str, *, body: str, ref_body: str, point: str | None = None
-) -> Stamped:
+) -> Stamped[WrenchCoord]:
     """A ``geometry_msgs/WrenchStamped`` topic: a batch of wrenches on ``body`` by ``ref_body``."""
     wrenches: list[WrenchCoord] = []
     stamps: list[int] = []

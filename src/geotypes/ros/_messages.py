@@ -21,7 +21,17 @@ Stamps are integer nanoseconds (``sec * 10**9 + nanosec``), exact.
 The reverse functions build messages of a given class: ``cls`` is the message
 class (e.g. ``typestore.types["geometry_msgs/msg/TransformStamped"]`` of rosbags,
 or ``geometry_msgs.msg.TransformStamped`` of rclpy); the classes of its fields
-are found from it.
+are found from it. ROS 1 classes work both ways (rosbags' ROS 1 type store, whose
+``Header`` has a ``seq``; rospy's ``secs``/``nsecs`` stamps are read too).
+
+Names enter once, at their source, typed (semantics.md, third edition): the
+writers state their convention in their signatures with type variables (the
+typed interface, ``stubs/geotypes-stubs/ros``), so mypy refuses a relation with
+other names; run, the same equalities are checked by ``geotypes.checked`` on the
+same signatures (``_CONVENTIONS``), raising ``RosError`` with the plugin's text
+and code. The readers take the frames (``Frame``) or names (literals or roles)
+the caller expects, refuse a message naming others, and return relations typed
+with them.
 """
 
 from __future__ import annotations
@@ -30,12 +40,12 @@ import importlib
 import sys
 from collections.abc import Callable
 from dataclasses import fields, is_dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from geotypes import PoseCoord, TwistCoord, WrenchCoord
+from geotypes import Frame, PoseCoord, SemanticError, TwistCoord, WrenchCoord, checked
 
 # The classes' constructors and representation methods are generated from the rules
 # table at import time; their typed interface is the stub package, which this module's
@@ -63,8 +73,99 @@ Array = NDArray[np.float64]
 _NS = 1_000_000_000
 
 
-class RosError(ValueError):
-    """A message that does not fit a relation, or a relation that does not fit a message."""
+class RosError(SemanticError):
+    """A message that does not fit a relation, or a relation that does not fit a message.
+
+    A ``ValueError`` and a ``SemanticError``: a relation whose names break a writer's
+    convention carries the plugin's code (``geo-point``, ...) and text; any other
+    misfit the code ``geo-name``.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        code: str = "geo-name",
+        operation: str = "geotypes.ros",
+        expected: str | None = None,
+        given: str | None = None,
+    ) -> None:
+        super().__init__(message, code=code, operation=operation, expected=expected, given=given)
+
+
+# ------------------------------------------------------------------ conventions
+
+_Child = TypeVar("_Child", bound=str)
+_Parent = TypeVar("_Parent", bound=str)
+_FrameId = TypeVar("_FrameId", bound=str)
+
+
+class _Conventions:
+    """The writers' conventions as signatures, checked by ``geotypes.checked`` exactly
+    as the plugin checks the typed interface's (the same labels, text and codes)."""
+
+    def __init__(self) -> None:
+        self.checks: dict[str, Callable[..., None]] = {}
+
+    def add(self, check: Callable[..., None]) -> None:
+        label = check.__name__.removeprefix("_")
+        check.__qualname__ = label  # messages name the writer, as mypy does
+        self.checks[label] = checked(check)
+
+    def check(self, label: str, *relations: object) -> None:
+        try:
+            self.checks[label](*relations)
+        except SemanticError as error:
+            raise RosError(
+                str(error),
+                code=error.code,
+                operation=error.operation,
+                expected=error.expected,
+                given=error.given,
+            ) from None
+
+
+_CONVENTIONS = _Conventions()
+
+if not TYPE_CHECKING:  # annotations over the runtime classes (their typed twins: the stubs)
+
+    @_CONVENTIONS.add
+    def _to_transform_stamped(
+        pose: PoseCoord[_Child, _Child, _Child, _Parent, _Parent, _Parent, _Parent],
+    ) -> None: ...
+
+    @_CONVENTIONS.add
+    def _to_pose_stamped(
+        pose: PoseCoord[_Child, _Child, _Child, _Parent, _Parent, _Parent, _Parent],
+    ) -> None: ...
+
+    @_CONVENTIONS.add
+    def _to_odometry(
+        pose: PoseCoord[_Child, _Child, _Child, _Parent, _Parent, _Parent, _Parent],
+        twist: TwistCoord[_Child, _Child, _Parent, _Child],
+    ) -> None: ...
+
+    @_CONVENTIONS.add
+    def _to_twist_stamped(twist: TwistCoord[_FrameId, Any, Any, _FrameId]) -> None: ...
+
+    @_CONVENTIONS.add
+    def _to_wrench_stamped(wrench: WrenchCoord[_FrameId, Any, Any, _FrameId]) -> None: ...
+
+
+def _name_of(kind: str, what: str, value: object) -> str | None:
+    """The name the caller expects: a frame's (its body must be the same name: a tf
+    frame is one name for its origin, axes and body), a name, or None."""
+    if value is None or isinstance(value, str):
+        return value
+    if isinstance(value, Frame):
+        if value.body != value.name:
+            raise RosError(
+                f"{kind}: {what} must be a tf frame (one name for its origin, axes and body), "
+                f"given {value!r}"
+            )
+        name: str = value.name
+        return name
+    raise RosError(f"{kind}: {what} must be a Frame or a name, given {type(value).__name__}")
 
 
 # ------------------------------------------------------------------ reading
@@ -73,6 +174,8 @@ class RosError(ValueError):
 def stamp_of(msg: Any) -> int:
     """The message's ``header.stamp`` in integer nanoseconds."""
     stamp = msg.header.stamp
+    if hasattr(stamp, "secs"):  # rospy / genpy (ROS 1)
+        return int(stamp.secs) * _NS + int(stamp.nsecs)
     return int(stamp.sec) * _NS + int(stamp.nanosec)
 
 
@@ -101,40 +204,51 @@ def _pose(child: str, parent: str, quaternion: list[float], translation: list[fl
 
 
 def from_transform_stamped(
-    msg: Any, *, parent: str | None = None, child: str | None = None
+    msg: Any,
+    *,
+    parent: str | Frame[Any, Any] | None = None,
+    child: str | Frame[Any, Any] | None = None,
 ) -> PoseCoord:
     """The pose of ``child_frame_id`` w.r.t. ``header.frame_id``, in ``header.frame_id``.
 
-    ``parent`` / ``child``, when given, are the frames the caller expects: a
-    message naming others is an error (and the names are typed as given).
+    ``parent`` / ``child``, when given, are the frames (or names) the caller expects:
+    a message naming others is an error, and the names are typed as given.
     """
-    parent = _frame("TransformStamped", msg.header.frame_id, "header.frame_id", parent)
-    child = _frame("TransformStamped", msg.child_frame_id, "child_frame_id", child)
+    kind = "TransformStamped"
+    parent = _frame(kind, msg.header.frame_id, "header.frame_id", _name_of(kind, "parent", parent))
+    child = _frame(kind, msg.child_frame_id, "child_frame_id", _name_of(kind, "child", child))
     transform = msg.transform
     return _pose(
         child, parent, _quaternion_xyzw(transform.rotation), _vector(transform.translation)
     )
 
 
-def from_pose_stamped(msg: Any, *, child: str, parent: str | None = None) -> PoseCoord:
-    """The pose of frame ``child`` (the caller's name) w.r.t. ``header.frame_id``, in it."""
-    parent = _frame("PoseStamped", msg.header.frame_id, "header.frame_id", parent)
-    child = _frame("PoseStamped", child, "child")
+def from_pose_stamped(
+    msg: Any, *, child: str | Frame[Any, Any], parent: str | Frame[Any, Any] | None = None
+) -> PoseCoord:
+    """The pose of frame ``child`` (the caller's) w.r.t. ``header.frame_id``, in it."""
+    kind = "PoseStamped"
+    parent = _frame(kind, msg.header.frame_id, "header.frame_id", _name_of(kind, "parent", parent))
+    child = _frame(kind, _name_of(kind, "child", child), "child")
     pose = msg.pose
     return _pose(child, parent, _quaternion_xyzw(pose.orientation), _vector(pose.position))
 
 
 def from_odometry(
-    msg: Any, *, parent: str | None = None, child: str | None = None
+    msg: Any,
+    *,
+    parent: str | Frame[Any, Any] | None = None,
+    child: str | Frame[Any, Any] | None = None,
 ) -> tuple[PoseCoord, TwistCoord]:
     """REP 105: (pose of child w.r.t. parent in parent, twist of child w.r.t. parent in child).
 
     parent = ``header.frame_id`` (e.g. odom), child = ``child_frame_id`` (e.g.
     base_link); the twist is at the child's origin. ``parent`` / ``child``, when
-    given, are checked against the message.
+    given (frames or names), are checked against the message.
     """
-    parent = _frame("Odometry", msg.header.frame_id, "header.frame_id", parent)
-    child = _frame("Odometry", msg.child_frame_id, "child_frame_id", child)
+    kind = "Odometry"
+    parent = _frame(kind, msg.header.frame_id, "header.frame_id", _name_of(kind, "parent", parent))
+    child = _frame(kind, msg.child_frame_id, "child_frame_id", _name_of(kind, "child", child))
     pose = msg.pose.pose
     twist = msg.twist.twist
     return (
@@ -151,14 +265,20 @@ def from_odometry(
 
 
 def from_twist_stamped(
-    msg: Any, *, body: str, ref_body: str, point: str | None = None, frame: str | None = None
+    msg: Any,
+    *,
+    body: str,
+    ref_body: str,
+    point: str | None = None,
+    frame: str | Frame[Any, Any] | None = None,
 ) -> TwistCoord:
     """The twist of ``body`` w.r.t. ``ref_body`` in ``header.frame_id``.
 
     At the origin of ``header.frame_id`` unless ``point`` names another point;
     ``frame``, when given, is checked against ``header.frame_id``.
     """
-    frame = _frame("TwistStamped", msg.header.frame_id, "header.frame_id", frame)
+    expected = _name_of("TwistStamped", "frame", frame)
+    frame = _frame("TwistStamped", msg.header.frame_id, "header.frame_id", expected)
     twist = msg.twist
     result: TwistCoord = _Twist(
         frame if point is None else point,
@@ -172,7 +292,12 @@ def from_twist_stamped(
 
 
 def from_wrench_stamped(
-    msg: Any, *, body: str, ref_body: str, point: str | None = None, frame: str | None = None
+    msg: Any,
+    *,
+    body: str,
+    ref_body: str,
+    point: str | None = None,
+    frame: str | Frame[Any, Any] | None = None,
 ) -> WrenchCoord:
     """The wrench on ``body`` applied by ``ref_body``, in ``header.frame_id``.
 
@@ -180,7 +305,8 @@ def from_wrench_stamped(
     sensor's measuring frame) unless ``point`` names another point; ``frame``,
     when given, is checked against ``header.frame_id``.
     """
-    frame = _frame("WrenchStamped", msg.header.frame_id, "header.frame_id", frame)
+    expected = _name_of("WrenchStamped", "frame", frame)
+    frame = _frame("WrenchStamped", msg.header.frame_id, "header.frame_id", expected)
     wrench = msg.wrench
     wrenched: WrenchCoord = _Wrench(
         frame if point is None else point,
@@ -206,8 +332,19 @@ def field_class(cls: type[Any], name: str) -> type[Any]:
                     return found
         raise RosError(f"{cls.__name__} has no message field {name!r}")
     types = getattr(cls, "get_fields_and_field_types", None)
+    slots, slot_types = getattr(cls, "__slots__", ()), getattr(cls, "_slot_types", None)
+    if types is None and slot_types is not None and name in slots:  # rospy (ROS 1): genpy
+        spelled_ros1: str = slot_types[list(slots).index(name)]  # "std_msgs/Header", "time"
+        if spelled_ros1 == "time":
+            ros1_time: type[Any] = importlib.import_module("genpy").Time
+            return ros1_time
+        package, _, type_name = spelled_ros1.rpartition("/")
+        found_ros1: type[Any] = getattr(importlib.import_module(f"{package}.msg"), type_name)
+        return found_ros1
     if types is None:
-        raise RosError(f"{cls.__name__} is not a ROS message class (neither rosbags' nor rclpy's)")
+        raise RosError(
+            f"{cls.__name__} is not a ROS message class (neither rosbags', rclpy's nor rospy's)"
+        )
     spelled: str = types()[name]  # e.g. "std_msgs/Header"
     package, _, type_name = spelled.rpartition("/")
     package = package.split("/")[0]
@@ -224,11 +361,26 @@ def _nested(cls: type[Any], name: str, build: Callable[[type[Any]], Any]) -> Any
     return build(field_class(cls, name))
 
 
+def _field_names(cls: type[Any]) -> tuple[str, ...]:
+    """The message fields of a class: rosbags' dataclasses, rclpy's or rospy's classes."""
+    if is_dataclass(cls):
+        return tuple(item.name for item in fields(cls) if not item.name.startswith("__"))
+    types = getattr(cls, "get_fields_and_field_types", None)
+    if types is not None:
+        return tuple(types())
+    return tuple(getattr(cls, "__slots__", ()))
+
+
 def _header(cls: type[Any], frame_id: str, stamp: int) -> Any:
     header_cls = field_class(cls, "header")
     time_cls = field_class(header_cls, "stamp")
     sec, nanosec = divmod(int(stamp), _NS)
-    return _make(header_cls, stamp=_make(time_cls, sec=sec, nanosec=nanosec), frame_id=frame_id)
+    if "secs" in _field_names(time_cls):  # rospy / genpy (ROS 1)
+        time = _make(time_cls, secs=sec, nsecs=nanosec)
+    else:
+        time = _make(time_cls, sec=sec, nanosec=nanosec)
+    extra = {"seq": 0} if "seq" in _field_names(header_cls) else {}  # a ROS 1 header
+    return _make(header_cls, **extra, stamp=time, frame_id=frame_id)
 
 
 def _xyz(cls: type[Any], v: Array) -> Any:
@@ -270,6 +422,7 @@ def _pose_parts(kind: str, pose: PoseCoord) -> tuple[Array, Array]:
 
 def to_transform_stamped(pose: PoseCoord, cls: type[Any], *, stamp: int = 0) -> Any:
     """A ``TransformStamped`` of class ``cls``: child w.r.t. parent, stamp in nanoseconds."""
+    _CONVENTIONS.check("to_transform_stamped", pose)
     child, parent = _tf_frames("TransformStamped", pose)
     q, p = _pose_parts("TransformStamped", pose)
     transform_cls = field_class(cls, "transform")
@@ -291,6 +444,7 @@ def _pose_message(cls: type[Any], q: Array, p: Array) -> Any:
 
 def to_pose_stamped(pose: PoseCoord, cls: type[Any], *, stamp: int = 0) -> Any:
     """A ``PoseStamped`` of class ``cls`` (the child's name is not in the message)."""
+    _CONVENTIONS.check("to_pose_stamped", pose)
     _, parent = _tf_frames("PoseStamped", pose)
     q, p = _pose_parts("PoseStamped", pose)
     return _make(
@@ -332,8 +486,9 @@ def to_odometry(
 
     The twist must be of the pose's child w.r.t. its parent, at the child's
     origin, in the child's frame: anything else is an error, never a message
-    with other semantics.
+    with other semantics (the plugin refuses it statically with the same text).
     """
+    _CONVENTIONS.check("to_odometry", pose, twist)
     child, parent = _tf_frames("Odometry", pose)
     expected = (child, child, parent, child)
     if twist.names != expected:
@@ -376,6 +531,7 @@ def _at_frame_origin(kind: str, relation: TwistCoord | WrenchCoord, what: str) -
 
 def to_twist_stamped(twist: TwistCoord, cls: type[Any], *, stamp: int = 0) -> Any:
     """A ``TwistStamped`` of class ``cls``: frame_id = the coordinate frame (= the point)."""
+    _CONVENTIONS.check("to_twist_stamped", twist)
     frame = _at_frame_origin("TwistStamped", twist, "linear velocity")
     numbers = _single("TwistStamped", twist)
     return _make(
@@ -387,6 +543,7 @@ def to_twist_stamped(twist: TwistCoord, cls: type[Any], *, stamp: int = 0) -> An
 
 def to_wrench_stamped(wrench: WrenchCoord, cls: type[Any], *, stamp: int = 0) -> Any:
     """A ``WrenchStamped`` of class ``cls``: frame_id = the coordinate frame (= the point)."""
+    _CONVENTIONS.check("to_wrench_stamped", wrench)
     frame = _at_frame_origin("WrenchStamped", wrench, "torque")
     numbers = _single("WrenchStamped", wrench)
     wrench_cls = field_class(cls, "wrench")
