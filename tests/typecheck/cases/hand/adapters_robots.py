@@ -4,7 +4,8 @@
 are ``Frame[N, N]``. ``pose`` and ``twist`` take names or frames (mixed too) and
 keep their literal names; the queries of ``robot.graph(q)`` (a ``RobotGraph[Link]``)
 refuse other names with the graph's own message. An untyped robot
-(``load(...)`` alone) leaves link names to the runtime.
+(``load(...)`` alone) leaves link names to the runtime. Executed by the parity test:
+the runtime raises the same text.
 """
 
 from typing import Final, Literal
@@ -65,11 +66,11 @@ def broken_compose_keeps_checking() -> None:
     tool.compose(tool)
 
 
-def correct_untyped_robot_leaves_names_to_the_runtime() -> None:
+def static_untyped_robot_leaves_names_to_the_runtime() -> None:
     loose = load(URDF)
     loose.pose(TCP, "bsae", Q)
     loose.graph(Q).pose(TCP, TCP, TCP, "bsae", BASE, BASE)
 
 
-def correct_names_not_literal_are_left_to_the_runtime(name: str) -> None:
+def static_names_not_literal_are_left_to_the_runtime(name: str) -> None:
     robot.pose(TCP, name, Q)
