@@ -11,7 +11,9 @@ a pose stored the wrong way round composes with the wrong neighbours and is refu
 1. the gripper w.r.t. the robot's base (forward kinematics gives it), the camera
    w.r.t. the base (its mount), the object w.r.t. the camera (a pose estimate);
 2. the graph derives the gripper w.r.t. the object, and the object w.r.t. the base;
-3. the same chain by hand: ``object_in_camera.inverse()`` ... ``compose``.
+3. the same chain by hand: ``gripper_in_base.compose(camera_in_base.inverse())...``
+   (written first the other way round, it was refused by mypy: compose takes the
+   pose of the subject's reference w.r.t. a third frame).
 """
 
 import numpy as np
@@ -49,9 +51,9 @@ graph.add(object_in_camera)
 gripper_in_object = graph.pose(GRIPPER, OBJECT)  # the query no one stored
 object_in_base = graph.pose(OBJECT, BASE)
 
-# The same chain by hand: each step's names are checked (the object w.r.t. the
-# camera, inverted, is the camera w.r.t. the object; then the base; then the gripper).
-by_hand = object_in_camera.inverse().compose(camera_in_base.inverse()).compose(gripper_in_base)
+# The same chain by hand, each step's names checked: the gripper w.r.t. the base,
+# the base w.r.t. the camera (the mount inverted), the camera w.r.t. the object.
+by_hand = gripper_in_base.compose(camera_in_base.inverse()).compose(object_in_camera.inverse())
 assert np.allclose(np.asarray(by_hand), np.asarray(gripper_in_object))
 
 np.set_printoptions(precision=4, suppress=True)

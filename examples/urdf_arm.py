@@ -21,9 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from geotypes import WrenchCoord
+from geotypes import Frame, WrenchCoord
 from geotypes.urdf import UrdfModel, load
-from panda_names import PANDA_HAND_TCP, PANDA_HAND_TCP_FRAME, PANDA_LINK0, PANDA_LINK0_FRAME, Link
+from panda_names import PANDA_HAND_TCP_FRAME as TCP
+from panda_names import PANDA_LINK0_FRAME as BASE
+from panda_names import Link
 
 robot: UrdfModel[Link] = load(Path(__file__).with_name("panda.urdf"))
 # In robot.joint_names order: the seven arm joints, then the gripper (the second
@@ -32,20 +34,18 @@ q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 dq = [0.2, -0.1, 0.0, 0.3, 0.0, -0.2, 0.5, 0.0]  # rad/s (the gripper at rest)
 
 graph = robot.graph(q, dq)
-tcp = robot.pose(PANDA_HAND_TCP_FRAME, PANDA_LINK0_FRAME, q)  # forward kinematics
-# The same pose derived by the graph, from the joints' poses.
-in_graph = graph.pose(PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_LINK0, PANDA_LINK0, PANDA_LINK0)
-assert np.allclose(np.asarray(tcp), np.asarray(in_graph))
+tcp = graph.pose(TCP, BASE)  # the tool centre point w.r.t. the base, derived
+# The same forward kinematics without a graph: products of the joint transforms.
+assert np.allclose(np.asarray(tcp), np.asarray(robot.pose(TCP, BASE, q)))
 
 # The tool-tip twist w.r.t. the base, at the tool centre point, in the base frame.
-tip_twist = graph.twist(PANDA_HAND_TCP, PANDA_HAND_TCP, PANDA_LINK0, PANDA_LINK0)
+tip_twist = graph.twist(TCP, BASE, coord=BASE)
 
 # The workpiece pushes back on the tool: 5 N along the tool's z axis, in the tool's frame.
-contact = WrenchCoord(
-    PANDA_HAND_TCP, PANDA_HAND_TCP, "workpiece", PANDA_HAND_TCP, force=[0.0, 0.0, -5.0], torque=[0.0] * 3
-)
+WORKPIECE = Frame("workpiece")
+contact = WrenchCoord.of(TCP, WORKPIECE, coord=TCP, force=[0.0, 0.0, -5.0], torque=[0.0] * 3)
 # The base's origin w.r.t. the tool centre point, as the point of the tool there now.
-base_from_tip = tcp.inverse().position().as_point_of(PANDA_HAND_TCP)
+base_from_tip = tcp.inverse().position().as_point_of(TCP.name)
 at_base = contact.change_point(base_from_tip).change_coordinate_frame(tcp.orientation())
 
 np.set_printoptions(precision=4, suppress=True)

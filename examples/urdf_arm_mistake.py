@@ -12,18 +12,18 @@ from pathlib import Path
 
 import numpy as np
 
-from geotypes import WrenchCoord
+from geotypes import Frame, WrenchCoord
 from geotypes.urdf import UrdfModel, load
-from panda_names import PANDA_HAND_TCP, PANDA_HAND_TCP_FRAME, PANDA_LINK0_FRAME, Link
+from panda_names import PANDA_HAND_TCP_FRAME as TCP
+from panda_names import PANDA_LINK0_FRAME as BASE
+from panda_names import Link
 
 robot: UrdfModel[Link] = load(Path(__file__).with_name("panda.urdf"))
 q = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785, 0.02]
 
-tcp = robot.pose(PANDA_HAND_TCP_FRAME, PANDA_LINK0_FRAME, q)
+tcp = robot.pose(TCP, BASE, q)
 
-contact = WrenchCoord(
-    PANDA_HAND_TCP, PANDA_HAND_TCP, "workpiece", PANDA_HAND_TCP, force=[0.0, 0.0, -5.0], torque=[0.0] * 3
-)
+contact = WrenchCoord.of(TCP, Frame("workpiece"), coord=TCP, force=[0.0, 0.0, -5.0], torque=[0.0] * 3)
 # The mistake: the base w.r.t. the tool, where the tool w.r.t. the base is needed.
 in_base = contact.change_coordinate_frame(tcp.inverse().orientation())  # expect: geo-coord-frame
 

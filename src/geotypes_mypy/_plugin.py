@@ -284,6 +284,7 @@ class GeotypesPlugin(Plugin):
     def get_method_signature_hook(
         self, fullname: str
     ) -> Callable[[MethodSigContext], CallableType] | None:
+        fullname = graph_method(fullname)  # a robot graph's queries are the graph's
         op = self._operation(fullname)
         if op is None:
             return self.user_functions.signature_hook(fullname)
