@@ -159,12 +159,12 @@ def _query_names(method: str, ctx: MethodContext) -> Iterator[tuple[str, str, Co
 
 
 def _check_query(method: str, links: frozenset[str], ctx: MethodContext) -> None:
-    reported: set[tuple[str, str]] = set()
+    reported: set[str] = set()  # a name once, at its first slot (as the runtime reports it)
     for slot, name, at in _query_names(method, ctx):
         namespace = _NAMESPACE[slot]
-        if name in links or (namespace, name) in reported:
+        if name in links or name in reported:
             continue
-        reported.add((namespace, name))
+        reported.add(name)
         message = GRAPH_MESSAGES["geo-graph-unknown"].format(
             operation=f"RelationGraph.{method}",
             what=namespace,

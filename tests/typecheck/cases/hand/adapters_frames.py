@@ -61,4 +61,6 @@ def static_role_readers(base: Frame[BaseFrame, BaseFrame], odom: Frame[OdomFrame
     reveal_type(twist)
     # E[geo-body]: PoseCoord.integrate: the body of the argument must equal the body of the subject (expected BaseFrame, given OdomFrame)
     # E[geo-body]: PoseCoord.integrate: the reference body of the argument must equal the reference body of the subject (expected OdomFrame, given BaseFrame)
+    # N: hint: these operands fit PoseCoord.integrate with the inverse of the argument
+    # N: hint: these operands fit PoseCoord.integrate with the inverse of the subject
     pose.integrate(TwistCoord.of(odom, base, coord=odom, linear=[0.0] * 3, angular=[0.0] * 3), 0.1)
