@@ -11,6 +11,12 @@ documented semantics, and relations become messages of a class you give:
 - ``TwistStamped`` / ``WrenchStamped`` <-> ``TwistCoord`` / ``WrenchCoord`` in
   ``header.frame_id``, about its origin; the caller names the bodies.
 
+Typed (``stubs/geotypes-stubs/ros``): the writers state their convention with type
+variables, so mypy refuses a relation with other names in the words of the runtime's
+``RosError``; the readers take the frames or names (literals, roles) expected
+(``from_odometry(msg, parent=ODOM, child=BASE)``) and return relations typed with
+them. ROS 1 message classes work both ways.
+
 A tf frame ``F`` is body ``F`` with point ``F`` and orientation frame ``F``;
 quaternions are the messages' ``x, y, z, w`` fields (scalar last); stamps are
 integer nanoseconds. Bags (``read_tf``, ``read_odometry``, ``read_wrenches``,

@@ -4,6 +4,9 @@
 that builds or queries relations with these constants gets ``Literal`` types,
 so the mypy plugin checks every operation on them as if the names were typed
 by hand, and a link renamed in the URDF is a type error after regenerating.
+Each link also gets its frame (``PANDA_HAND_TCP_FRAME``: ``Frame("panda_hand_tcp")``,
+typed ``Frame[Literal[...], Literal[...]]``, point, axes and body the link, as the
+relations name them), and ``Link`` types the robot: ``UrdfModel[Link]``.
 """
 
 from __future__ import annotations
