@@ -95,7 +95,7 @@ def static_readers_typed_with_roles(base: BaseFrame, odom: OdomFrame) -> None:
     # N: Revealed type is "geotypes.PoseCoord[tests.typecheck.cases.hand.adapters_ros.BaseFrame, tests.typecheck.cases.hand.adapters_ros.BaseFrame, tests.typecheck.cases.hand.adapters_ros.BaseFrame, tests.typecheck.cases.hand.adapters_ros.OdomFrame, tests.typecheck.cases.hand.adapters_ros.OdomFrame, tests.typecheck.cases.hand.adapters_ros.OdomFrame, tests.typecheck.cases.hand.adapters_ros.OdomFrame]"
     reveal_type(pose)
     to_odometry(pose, twist, Odometry)
-    poses, twists = read_odometry("drive.bag", "/odom", parent=odom, child=base)
+    _, twists = read_odometry("drive.bag", "/odom", parent=odom, child=base)
     # N: Revealed type is "geotypes.TwistCoord[tests.typecheck.cases.hand.adapters_ros.BaseFrame, tests.typecheck.cases.hand.adapters_ros.BaseFrame, tests.typecheck.cases.hand.adapters_ros.OdomFrame, tests.typecheck.cases.hand.adapters_ros.BaseFrame]"
     reveal_type(twists.relation)
 
