@@ -22,7 +22,7 @@ The reverse functions build messages of a given class: ``cls`` is the message
 class (e.g. ``typestore.types["geometry_msgs/msg/TransformStamped"]`` of rosbags,
 or ``geometry_msgs.msg.TransformStamped`` of rclpy); the classes of its fields
 are found from it. ROS 1 classes work both ways (rosbags' ROS 1 type store, whose
-``Header`` has a ``seq``; rospy's ``secs``/``nsecs`` stamps are read too).
+``Header`` has a ``seq``, written 0); rospy's stamps (``secs``/``nsecs``) are read.
 
 Names enter once, at their source, typed (semantics.md, third edition): the
 writers state their convention in their signatures with type variables (the
@@ -332,19 +332,8 @@ def field_class(cls: type[Any], name: str) -> type[Any]:
                     return found
         raise RosError(f"{cls.__name__} has no message field {name!r}")
     types = getattr(cls, "get_fields_and_field_types", None)
-    slots, slot_types = getattr(cls, "__slots__", ()), getattr(cls, "_slot_types", None)
-    if types is None and slot_types is not None and name in slots:  # rospy (ROS 1): genpy
-        spelled_ros1: str = slot_types[list(slots).index(name)]  # "std_msgs/Header", "time"
-        if spelled_ros1 == "time":
-            ros1_time: type[Any] = importlib.import_module("genpy").Time
-            return ros1_time
-        package, _, type_name = spelled_ros1.rpartition("/")
-        found_ros1: type[Any] = getattr(importlib.import_module(f"{package}.msg"), type_name)
-        return found_ros1
     if types is None:
-        raise RosError(
-            f"{cls.__name__} is not a ROS message class (neither rosbags', rclpy's nor rospy's)"
-        )
+        raise RosError(f"{cls.__name__} is not a ROS message class (neither rosbags' nor rclpy's)")
     spelled: str = types()[name]  # e.g. "std_msgs/Header"
     package, _, type_name = spelled.rpartition("/")
     package = package.split("/")[0]
@@ -362,7 +351,7 @@ def _nested(cls: type[Any], name: str, build: Callable[[type[Any]], Any]) -> Any
 
 
 def _field_names(cls: type[Any]) -> tuple[str, ...]:
-    """The message fields of a class: rosbags' dataclasses, rclpy's or rospy's classes."""
+    """The message fields of a class: rosbags' dataclasses or rclpy's classes."""
     if is_dataclass(cls):
         return tuple(item.name for item in fields(cls) if not item.name.startswith("__"))
     types = getattr(cls, "get_fields_and_field_types", None)
@@ -375,10 +364,7 @@ def _header(cls: type[Any], frame_id: str, stamp: int) -> Any:
     header_cls = field_class(cls, "header")
     time_cls = field_class(header_cls, "stamp")
     sec, nanosec = divmod(int(stamp), _NS)
-    if "secs" in _field_names(time_cls):  # rospy / genpy (ROS 1)
-        time = _make(time_cls, secs=sec, nsecs=nanosec)
-    else:
-        time = _make(time_cls, sec=sec, nanosec=nanosec)
+    time = _make(time_cls, sec=sec, nanosec=nanosec)
     extra = {"seq": 0} if "seq" in _field_names(header_cls) else {}  # a ROS 1 header
     return _make(header_cls, **extra, stamp=time, frame_id=frame_id)
 
