@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from geotypes import rules
 from tests.typecheck.harness import OUTPUT
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -59,6 +60,9 @@ SEEDS = {
 }
 
 
+@pytest.mark.skipif(
+    not hasattr(rules, "show_role"), reason="roles (semantics.md, third edition) are not merged yet"
+)
 def test_each_seeded_mistake_is_refused_by_mypy(tmp_path: Path) -> None:
     source = EXAMPLE.read_text(encoding="utf-8")
     for name, (correct, mistake, _, _) in SEEDS.items():
