@@ -59,7 +59,7 @@ from geotypes_mypy._operations import (
     super_call,
 )
 from geotypes_mypy._partial import PARTIAL, partial_hook
-from geotypes_mypy._robots import graph_method, robot_hook
+from geotypes_mypy._robots import graph_method, reader_hook, robot_hook
 from geotypes_mypy._stored import is_super_call, stored_operation
 from geotypes_mypy._variance import covariant_names
 
@@ -233,6 +233,9 @@ class GeotypesPlugin(Plugin):
         relation = self._constructed_relation(fullname)
         if relation is None:
             hook = self.user_functions.result_hook(fullname)
+            reader = reader_hook(fullname, hook)  # ROS readers: frames and names mixed
+            if reader is not None:
+                return _guarded(reader, _default_return, fullname.rpartition(".")[2])
             if hook is None and self._is_variable(fullname):  # maybe a stored operation
                 return self._stored_hook
             return hook

@@ -18,15 +18,15 @@ from collections.abc import Callable, Iterator
 
 from mypy.maptype import map_instance_to_supertype
 from mypy.nodes import ARG_NAMED, ARG_POS, Context
-from mypy.plugin import MethodContext
-from mypy.types import Instance, Type, get_proper_type
+from mypy.plugin import FunctionContext, MethodContext
+from mypy.types import Instance, LiteralType, TupleType, Type, get_proper_type
 
 from geotypes.rules import GRAPH_MESSAGES, RELATIONS, did_you_mean, format_link_error, quote
 from geotypes_mypy._codes import NAME
 from geotypes_mypy._graph import GRAPH, QUERIES
 from geotypes_mypy._names import literal_of, names_of
 
-__all__ = ["ROBOT", "ROBOT_GRAPH", "graph_method", "robot_hook"]
+__all__ = ["ROBOT", "ROBOT_GRAPH", "graph_method", "reader_hook", "robot_hook"]
 
 ROBOT = "geotypes.urdf.UrdfModel"
 ROBOT_GRAPH = "geotypes.urdf.RobotGraph"
@@ -83,7 +83,9 @@ def _literals(typ: Type) -> frozenset[str] | None:
     return names_of(typ).values
 
 
-def _actuals(ctx: MethodContext) -> Iterator[tuple[str | None, str | None, Type, Context]]:
+def _actuals(
+    ctx: MethodContext | FunctionContext,
+) -> Iterator[tuple[str | None, str | None, Type, Context]]:
     """(formal name, actual keyword, type, expression) of each argument, in call order."""
     for i, types in enumerate(ctx.arg_types):
         formal = ctx.callee_arg_names[i] if i < len(ctx.callee_arg_names) else None
@@ -209,3 +211,56 @@ def robot_hook(
 
         return query
     return None
+
+
+#: The ROS readers that take the frames or names expected (``parent=``, ``child=``).
+READERS = frozenset(
+    f"geotypes.ros.{name}"
+    for name in ("from_odometry", "from_transform_stamped", "from_pose_stamped", "read_odometry")
+)
+#: Which name (c: child, p: parent) each slot of a read relation holds.
+_READ_SLOTS = {"geotypes.PoseCoord": "cccpppp", "geotypes.TwistCoord": "ccpc"}
+
+
+def _retyped(typ: Type, given: dict[str, Type]) -> Type:
+    """``typ`` with the read relations' widened ``str`` names replaced by the literals given."""
+    proper = get_proper_type(typ)
+    if isinstance(proper, TupleType):
+        return proper.copy_modified(items=[_retyped(item, given) for item in proper.items])
+    if not isinstance(proper, Instance) or not proper.args:
+        return typ
+    pattern = _READ_SLOTS.get(proper.type.fullname)
+    if pattern is None or len(pattern) != len(proper.args):
+        return proper.copy_modified(args=[_retyped(arg, given) for arg in proper.args])
+    args = []
+    for which, arg in zip(pattern, proper.args, strict=True):
+        widened = get_proper_type(arg)
+        is_str = isinstance(widened, Instance) and widened.type.fullname == "builtins.str"
+        args.append(given[which] if which in given and is_str else arg)
+    return proper.copy_modified(args=args)
+
+
+def reader_hook(
+    fullname: str, inner: Callable[[FunctionContext], Type] | None
+) -> Callable[[FunctionContext], Type] | None:
+    """The hook of a ROS reader: a frame and a literal name mixed (``parent=ODOM,
+    child="base_link"``) keep the literal (mypy alone widens it to ``str``)."""
+    if fullname not in READERS:
+        return None
+
+    def reader(ctx: FunctionContext) -> Type:
+        result = inner(ctx) if inner is not None else ctx.default_return_type
+        given: dict[str, Type] = {}
+        for formal, keyword, typ, _ in _actuals(ctx):
+            name = keyword or formal
+            if name not in ("parent", "child"):
+                continue
+            proper = get_proper_type(typ)
+            if isinstance(proper, Instance) and proper.type.fullname == FRAME and proper.args:
+                typ = proper.args[0]
+            literal = literal_of(typ)
+            if isinstance(literal, LiteralType):
+                given[name[0]] = literal
+        return _retyped(result, given) if given else result
+
+    return reader

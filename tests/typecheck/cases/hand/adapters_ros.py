@@ -88,6 +88,11 @@ def correct_readers_typed_with_names_and_frames() -> None:
     reveal_type(from_wrench_stamped(ft, body="Tool", ref_body="World", frame="ft"))
     # N: Revealed type is "tuple[geotypes.PoseCoord[Any, Any, Any, Any, Any, Any, Any], geotypes.TwistCoord[Any, Any, Any, Any]]"
     reveal_type(from_odometry(msg))
+    # a frame and a name mixed keep both literals
+    # N: Revealed type is "geotypes.TwistCoord[Literal['base_link'], Literal['base_link'], Literal['odom'], Literal['base_link']]"
+    reveal_type(from_odometry(msg, parent=ODOM_FRAME, child=BASE)[1])
+    # N: Revealed type is "geotypes.PoseCoord[Literal['base_link'], Literal['base_link'], Literal['base_link'], Literal['odom'], Literal['odom'], Literal['odom'], Literal['odom']]"
+    reveal_type(from_transform_stamped(tf, parent="odom", child=BASE_FRAME))
 
 
 def static_readers_typed_with_roles(base: BaseFrame, odom: OdomFrame) -> None:
