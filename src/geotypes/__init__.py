@@ -25,6 +25,8 @@ from typing import Literal as Lit
 from geotypes._errors import SemanticError as SemanticError
 from geotypes._frame import Frame as Frame
 from geotypes.graph._errors import GraphWarning as GraphWarning
+from geotypes.graph._stamped import Difference as Difference
+from geotypes.graph._stamped import Stamped as Stamped
 from geotypes.rules import RELATIONS as _RELATIONS
 
 if TYPE_CHECKING:
@@ -52,11 +54,13 @@ if TYPE_CHECKING:
     from geotypes._validate import get_rotation_tolerance as get_rotation_tolerance
     from geotypes._validate import rotation_tolerance as rotation_tolerance
     from geotypes.graph._store import RelationGraph as RelationGraph
+    from geotypes.graph._time import TemporalRelationGraph as TemporalRelationGraph
 
 __all__ = [
     "ROTATION_TOLERANCE",
     "AngularVelocity",
     "AngularVelocityCoord",
+    "Difference",
     "Force",
     "ForceCoord",
     "Frame",
@@ -72,6 +76,8 @@ __all__ = [
     "PositionCoord",
     "RelationGraph",
     "SemanticError",
+    "Stamped",
+    "TemporalRelationGraph",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -95,6 +101,7 @@ _LAZY = {
     "checked": "geotypes._checked",
     "accelerated": "geotypes._relation",  # whether the compiled accelerator runs (a bool)
     "RelationGraph": "geotypes.graph._store",
+    "TemporalRelationGraph": "geotypes.graph._time",
     **{
         name: "geotypes._relations"
         for name in __all__
@@ -106,6 +113,9 @@ _LAZY = {
             "Frame",
             "GraphWarning",
             "RelationGraph",
+            "TemporalRelationGraph",
+            "Difference",
+            "Stamped",
             "checked",
             *_ANY_NAMES,
         )

@@ -1373,3 +1373,99 @@ GRAPH_COINCIDENT_HINT: Final = (
 def format_graph(code: str, **fields: str) -> str:
     """The message of a RelationGraph refusal ``code`` from its template."""
     return GRAPH_MESSAGES[code].format(**fields)
+
+
+# --------------------------------------------------------------------------
+# The temporal graph (geotypes.TemporalRelationGraph): laws and refusals, as data.
+# --------------------------------------------------------------------------
+
+#: The codes of TemporalRelationGraph's refusals (run time only: a graph's contents are
+#: dynamic). Contract: shared/design/time.md.
+TIME_CODES: Final[tuple[Code, ...]] = (
+    Code("geo-time-extrapolation", "a query time outside the window of a needed series"),
+    Code("geo-time-empty", "a needed series has no sample yet"),
+    Code("geo-time-gap", "the neighbouring samples are further apart than the series allows"),
+    Code("geo-time-order", "stamps not strictly increasing, or not as many as the batch"),
+    Code("geo-time-window", "an append older than the graph's window keeps"),
+    Code("geo-time-duplicate", "an append at an existing stamp with other numbers"),
+    Code("geo-time-static", "a stamp for a static relation, or a series for static semantics"),
+    Code("geo-time-fixed-body", "time travel whose derivation does not pass the fixed body"),
+    Code("geo-time-estimate", "a velocity that needs an estimate, or an estimate off the data"),
+    Code("geo-time-moving-frame", "differentiating a vector in a frame that moves with it"),
+    Code("geo-time-stamp", "a float or non-integer stamp"),
+    Code("geo-time-interpolation", "an interpolation law that does not fit the series' kind"),
+)
+
+#: The message of each temporal refusal; fields are already quoted where they are names.
+TIME_MESSAGES: Final[dict[str, str]] = {
+    "geo-time-extrapolation": (
+        "{operation}: {requested} is in the {direction} of the series {relation}, whose "
+        "samples span [{oldest}, {newest}] ns: nothing is extrapolated{hint}"
+    ),
+    "geo-time-empty": "{operation}: the series {relation} has no sample yet",
+    "geo-time-gap": (
+        "{operation}: the samples of the series {relation} around {requested} ns, at "
+        "{before} and {after} ns, are further apart than it allows ({allowed})"
+    ),
+    "geo-time-order": "{operation}: the stamps of the series {relation} {why} (at index {index})",
+    "geo-time-window": (
+        "{operation}: the sample at {stamp} ns of the series {relation} is older than the "
+        "window keeps (oldest kept: {oldest_kept} ns, window_ns={window_ns})"
+    ),
+    "geo-time-duplicate": (
+        "{operation}: the series {relation} already has a sample at {stamp} ns with other "
+        "numbers (replace=True overwrites it)"
+    ),
+    "geo-time-static": "{operation}: {why}",
+    "geo-time-fixed-body": (
+        "{operation}: time travel through the fixed body {fixed_body}, but the derivation "
+        "{path} does not pass through it"
+    ),
+    "geo-time-estimate": "{operation}: {why}",
+    "geo-time-moving-frame": (
+        "{operation}: differentiating the {relation} in the coordinate frame {coord_frame}, "
+        "which is fixed to {frame_body}, not to the reference body {ref_body}: the derivative "
+        "of a vector in a moving frame is not its velocity (ask it in a frame of {ref_body} "
+        "and change the coordinate frame afterwards)"
+    ),
+    "geo-time-stamp": "{operation}: {what} must be integer nanoseconds, given {value}",
+    "geo-time-interpolation": (
+        "{operation}: the interpolation {law} does not fit the series {relation}; "
+        "a {family} series allows {allowed}"
+    ),
+}
+
+#: The interpolation laws of each family of series (the first is the default), each the
+#: inverse of one ``integrate`` form: "mixed" (lerp + slerp, a constant mixed twist),
+#: "screw" (ScLERP, a constant body twist), "linear" (component-wise in the relation's
+#: coordinate frame), "hold" (the latest sample, up to max_gap_ns past the newest),
+#: "none" (only at the series' own stamps).
+TIME_LAWS: Final[dict[str, tuple[str, ...]]] = {
+    "Pose": ("mixed", "screw", "hold", "none"),
+    "Orientation": ("mixed", "screw", "hold", "none"),
+    "Position": ("linear", "hold", "none"),
+    "LinearVelocity": ("linear", "hold", "none"),
+    "AngularVelocity": ("linear", "hold", "none"),
+    "Twist": ("linear", "hold", "none"),
+    "Force": ("none", "linear", "hold"),
+    "Torque": ("none", "linear", "hold"),
+    "Wrench": ("none", "linear", "hold"),
+}
+
+#: Laws of a family the table above does not list (accelerations: dynamics.md).
+TIME_OTHER_LAWS: Final[tuple[str, ...]] = ("linear", "hold", "none")
+
+
+def time_laws(family: str) -> tuple[str, ...]:
+    """The laws a series of ``family`` ("Pose", "SpecificForce", ...) allows; first: default."""
+    laws = TIME_LAWS.get(family)
+    if laws is not None:
+        return laws
+    if "Force" in family:  # specific forces: read at their own stamps (dynamics.md)
+        return ("none", "linear", "hold")
+    return TIME_OTHER_LAWS
+
+
+def format_time(code: str, **fields: str) -> str:
+    """The message of a TemporalRelationGraph refusal ``code`` from its template."""
+    return TIME_MESSAGES[code].format(**fields)
