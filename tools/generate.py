@@ -542,6 +542,124 @@ def stub_graph() -> list[str]:
     return lines
 
 
+#: TemporalRelationGraph's extra keywords per query (time.md): time travel for poses,
+#: declared estimates for velocities.
+TEMPORAL_EXTRA = {
+    "pose": ("source_at: _Stamps | None = None", "fixed_body: str | None = None"),
+    **dict.fromkeys(
+        ("linear_velocity", "angular_velocity", "twist"), ("estimate: Difference | None = None",)
+    ),
+}
+
+
+def stub_temporal_query(method: str, relation: rules.Relation) -> list[str]:
+    """A temporal query's overloads: as RelationGraph's, with ``at=``, wrapped in Stamped."""
+    pin = dict([relation.pinned]) if relation.pinned else {}
+    slots = [s for s in relation.slots if s not in pin]
+    literal = {slot: literal_var(pin.get(slot, slot)) for slot in relation.slots}
+    doc = f"The {relation.summary} at ``at`` (a stamp or N), as Stamped."
+    keywords = ", ".join(["*", "at: _Stamps", *TEMPORAL_EXTRA.get(method, ())])
+    params = ", ".join(f"{slot}: {literal[slot]}" for slot in slots)
+    plain = ", ".join(f"{slot}: str" for slot in slots)
+    exact = generic(relation.name, [literal[slot] for slot in relation.slots])
+    loose = generic(relation.name, ["Any"] * len(relation.slots))
+    return [
+        "    @overload",
+        f"    def {method}(self, {params}, {keywords}) -> Stamped[{exact}]: ...",
+        "    @overload",
+        f"    def {method}(  # type: ignore[overload-cannot-match]",
+        f"        self, {plain}, {keywords}",
+        f"    ) -> Stamped[{loose}]:",
+        f'        """{doc}"""',
+    ]
+
+
+def stub_temporal() -> list[str]:
+    """Stamped, Difference, Readiness and TemporalRelationGraph (geotypes.graph._time)."""
+    lines = [
+        "# Integer nanoseconds: one stamp, or an integer array of N (a batch of N results).",
+        "_Stamps = int | np.integer[Any] | NDArray[np.integer[Any]] | Sequence[int]",
+        '_RelationT = TypeVar("_RelationT", covariant=True)',
+        "",
+        "",
+        "class Stamped(Generic[_RelationT]):",
+        '    """A relation and the stamps it holds at (None: static relations only)."""',
+        "    @property",
+        "    def relation(self) -> _RelationT: ...",
+        "    @property",
+        "    def stamp(self) -> int | NDArray[np.int64] | None: ...",
+        "    @property",
+        "    def source(self) -> str | None: ...",
+        "    def __init__(",
+        "        self, relation: _RelationT, stamp: Any, source: str | None = None",
+        "    ) -> None: ...",
+        "",
+        "",
+        "class Difference:",
+        '    """A declared finite difference of stored poses over interval_ns."""',
+        "    @property",
+        "    def interval_ns(self) -> int: ...",
+        "    def __init__(self, interval_ns: int) -> None: ...",
+        "",
+        "",
+        "class Readiness:",
+        '    """Truthy when a query can be answered; else the series still missing."""',
+        "    ready: bool",
+        "    missing: tuple[str, ...]",
+        "    reason: str",
+        "    def __bool__(self) -> bool: ...",
+        "",
+        "",
+        "class TemporalRelationGraph:",
+        '    """Relations at integer-nanosecond stamps, derived at any time (time.md)."""',
+        "    window_ns: int | None",
+        "    def __init__(self, window_ns: int | None = None) -> None: ...",
+        "    def attach(",
+        "        self,",
+        "        body: str,",
+        "        *,",
+        "        points: Iterable[str] = (),",
+        "        orientation_frames: Iterable[str] = (),",
+        "    ) -> None: ...",
+        "    def rigid(self, body: str, ref_body: str) -> None: ...",
+        "    def add(",
+        "        self, relation: Any, static: bool = True, source: str | None = None",
+        "    ) -> None:",
+        '        """Store a relation valid at all times (stamp None)."""',
+        "    def add_series(",
+        "        self,",
+        "        batch: Any,",
+        "        stamps: _Stamps,",
+        "        interpolation: str | None = None,",
+        "        max_gap_ns: int | None = None,",
+        "        source: str | None = None,",
+        "    ) -> None:",
+        '        """Store a batch at strictly increasing integer-nanosecond stamps."""',
+        "    def append(self, relation: Any, stamp: int, replace: bool = False) -> None:",
+        '        """Add one sample to the series of these semantics (streaming)."""',
+        "    def remove(self, relation: Any) -> None: ...",
+    ]
+    for method, name in GRAPH_QUERIES.items():
+        lines += stub_temporal_query(method, rules.RELATIONS[name])
+    lines += [
+        "    def snapshot(self, at: int) -> RelationGraph:",
+        '        """Every relation at one stamp, as a RelationGraph."""',
+        "    def window(self, relation_or_names: Any) -> tuple[int, int]: ...",
+        "    def latest_common(self, kind: str, *names: str, **named: str) -> int | None: ...",
+        "    def ready(self, kind: str, *names: str, at: _Stamps, **named: str) -> Readiness: ...",
+        "    def explain(",
+        "        self,",
+        "        kind: str,",
+        "        *names: str,",
+        "        at: _Stamps,",
+        "        estimate: Difference | None = None,",
+        "        **named: str,",
+        "    ) -> str: ...",
+        "    def __len__(self) -> int: ...",
+    ]
+    return lines
+
+
 def render_stub() -> str:
     """The whole ``__init__.pyi``."""
     classes = list(rules.RELATIONS.values())
@@ -562,7 +680,13 @@ def render_stub() -> str:
         "nearest_rotation_matrix",
         "rotation_tolerance",
     ]
-    graph_exports = ["GraphWarning", "RelationGraph"]
+    graph_exports = [
+        "Difference",
+        "GraphWarning",
+        "RelationGraph",
+        "Stamped",
+        "TemporalRelationGraph",
+    ]
     exports = sorted(
         [
             "Lit",
@@ -629,6 +753,7 @@ def render_stub() -> str:
     ]
     graph = ["", "", "from collections.abc import Iterable, Mapping, Sequence", "", ""]
     graph += stub_graph()
+    graph += ["", "", *stub_temporal()]
     aliases = [
         "",
         "",

@@ -5,6 +5,7 @@
 logic (``_construct``) types the names given, and the pinned coordinate frame of
 orientations and poses (not a parameter of the query) is the reference
 orientation frame. Every later operation on the result is then checked.
+``TemporalRelationGraph`` queries return ``Stamped[R]``: R is typed the same way.
 """
 
 from __future__ import annotations
@@ -21,23 +22,28 @@ from geotypes.graph._plan import KINDS
 from geotypes.rules import RELATIONS, Relation
 from geotypes_mypy._construct import constructed
 
-__all__ = ["GRAPH", "graph_query"]
+__all__ = ["GRAPH", "TEMPORAL", "graph_query"]
 
 #: The fully qualified name of the graph class (as the stubs define it).
 GRAPH = "geotypes.RelationGraph"
+
+#: The temporal graph: the same queries, each result wrapped in ``Stamped[...]``.
+TEMPORAL = "geotypes.TemporalRelationGraph"
 
 #: Query method -> the relation it returns: the Coord twin of the planner's kind.
 QUERIES = {method: kind + "Coord" for method, kind in KINDS.items()}
 
 
-def _query_result(method: str, relation: Relation, ctx: MethodContext) -> Type:
+def _query_result(
+    method: str, relation: Relation, ctx: MethodContext, owner: str = "RelationGraph"
+) -> Type:
     default = get_proper_type(ctx.default_return_type)
     if not isinstance(default, Instance) or len(default.args) != len(relation.slots):
         return ctx.default_return_type
     if any(kind in (ARG_STAR, ARG_STAR2) for kinds in ctx.arg_kinds for kind in kinds):
         return ctx.default_return_type  # names from a splat: left to the runtime
     # Messages (an empty name) name the query, as the runtime does.
-    named = dataclasses.replace(relation, name=f"RelationGraph.{method}", pinned=None)
+    named = dataclasses.replace(relation, name=f"{owner}.{method}", pinned=None)
     result = get_proper_type(constructed(named, ctx))
     if relation.pinned is None or not isinstance(result, Instance):
         return result
@@ -47,9 +53,24 @@ def _query_result(method: str, relation: Relation, ctx: MethodContext) -> Type:
     return result.copy_modified(args=args)
 
 
+def _stamped_result(method: str, relation: Relation, ctx: MethodContext) -> Type:
+    """``Stamped[R]``: R typed from the literal names as a ``RelationGraph`` query's."""
+    default = get_proper_type(ctx.default_return_type)
+    if not isinstance(default, Instance) or len(default.args) != 1:
+        return ctx.default_return_type
+    inner = ctx._replace(default_return_type=default.args[0])
+    result = _query_result(method, relation, inner, "TemporalRelationGraph")
+    return default.copy_modified(args=[result])
+
+
 def graph_query(fullname: str) -> Callable[[MethodContext], Type] | None:
-    """The hook of ``RelationGraph.<query>``, or None for any other method."""
+    """The hook of ``RelationGraph.<query>`` (or ``TemporalRelationGraph.<query>``), or
+    None for any other method."""
     owner, _, method = fullname.rpartition(".")
-    if owner != GRAPH or method not in QUERIES:
+    if method not in QUERIES:
         return None
-    return functools.partial(_query_result, method, RELATIONS[QUERIES[method]])
+    if owner == GRAPH:
+        return functools.partial(_query_result, method, RELATIONS[QUERIES[method]])
+    if owner == TEMPORAL:
+        return functools.partial(_stamped_result, method, RELATIONS[QUERIES[method]])
+    return None

@@ -37,6 +37,7 @@ __all__ = [
     "AnyTwistCoord",
     "AnyWrench",
     "AnyWrenchCoord",
+    "Difference",
     "Force",
     "ForceCoord",
     "Frame",
@@ -53,6 +54,8 @@ __all__ = [
     "ROTATION_TOLERANCE",
     "RelationGraph",
     "SemanticError",
+    "Stamped",
+    "TemporalRelationGraph",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -1111,6 +1114,146 @@ class RelationGraph:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> RelationGraph: ...
     def to_json(self) -> str: ...
+    def __len__(self) -> int: ...
+
+
+# Integer nanoseconds: one stamp, or an integer array of N (a batch of N results).
+_Stamps = int | np.integer[Any] | NDArray[np.integer[Any]] | Sequence[int]
+_RelationT = TypeVar("_RelationT", covariant=True)
+
+
+class Stamped(Generic[_RelationT]):
+    """A relation and the stamps it holds at (None: static relations only)."""
+    @property
+    def relation(self) -> _RelationT: ...
+    @property
+    def stamp(self) -> int | NDArray[np.int64] | None: ...
+    @property
+    def source(self) -> str | None: ...
+    def __init__(
+        self, relation: _RelationT, stamp: Any, source: str | None = None
+    ) -> None: ...
+
+
+class Difference:
+    """A declared finite difference of stored poses over interval_ns."""
+    @property
+    def interval_ns(self) -> int: ...
+    def __init__(self, interval_ns: int) -> None: ...
+
+
+class Readiness:
+    """Truthy when a query can be answered; else the series still missing."""
+    ready: bool
+    missing: tuple[str, ...]
+    reason: str
+    def __bool__(self) -> bool: ...
+
+
+class TemporalRelationGraph:
+    """Relations at integer-nanosecond stamps, derived at any time (time.md)."""
+    window_ns: int | None
+    def __init__(self, window_ns: int | None = None) -> None: ...
+    def attach(
+        self,
+        body: str,
+        *,
+        points: Iterable[str] = (),
+        orientation_frames: Iterable[str] = (),
+    ) -> None: ...
+    def rigid(self, body: str, ref_body: str) -> None: ...
+    def add(
+        self, relation: Any, static: bool = True, source: str | None = None
+    ) -> None:
+        """Store a relation valid at all times (stamp None)."""
+    def add_series(
+        self,
+        batch: Any,
+        stamps: _Stamps,
+        interpolation: str | None = None,
+        max_gap_ns: int | None = None,
+        source: str | None = None,
+    ) -> None:
+        """Store a batch at strictly increasing integer-nanosecond stamps."""
+    def append(self, relation: Any, stamp: int, replace: bool = False) -> None:
+        """Add one sample to the series of these semantics (streaming)."""
+    def remove(self, relation: Any) -> None: ...
+    @overload
+    def position(self, point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def position(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[PositionCoord[Any, Any, Any, Any, Any]]:
+        """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def orientation(self, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, *, at: _Stamps) -> Stamped[OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]]: ...
+    @overload
+    def orientation(  # type: ignore[overload-cannot-match]
+        self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str, *, at: _Stamps
+    ) -> Stamped[OrientationCoord[Any, Any, Any, Any, Any]]:
+        """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def pose(self, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]]: ...
+    @overload
+    def pose(  # type: ignore[overload-cannot-match]
+        self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None
+    ) -> Stamped[PoseCoord[Any, Any, Any, Any, Any, Any, Any]]:
+        """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def linear_velocity(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def linear_velocity(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
+    ) -> Stamped[LinearVelocityCoord[Any, Any, Any, Any]]:
+        """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def angular_velocity(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def angular_velocity(  # type: ignore[overload-cannot-match]
+        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
+    ) -> Stamped[AngularVelocityCoord[Any, Any, Any]]:
+        """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def twist(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def twist(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
+    ) -> Stamped[TwistCoord[Any, Any, Any, Any]]:
+        """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def force(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def force(  # type: ignore[overload-cannot-match]
+        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[ForceCoord[Any, Any, Any]]:
+        """The force on body applied by ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def torque(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def torque(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[TorqueCoord[Any, Any, Any, Any]]:
+        """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def wrench(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def wrench(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[WrenchCoord[Any, Any, Any, Any]]:
+        """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    def snapshot(self, at: int) -> RelationGraph:
+        """Every relation at one stamp, as a RelationGraph."""
+    def window(self, relation_or_names: Any) -> tuple[int, int]: ...
+    def latest_common(self, kind: str, *names: str, **named: str) -> int | None: ...
+    def ready(self, kind: str, *names: str, at: _Stamps, **named: str) -> Readiness: ...
+    def explain(
+        self,
+        kind: str,
+        *names: str,
+        at: _Stamps,
+        estimate: Difference | None = None,
+        **named: str,
+    ) -> str: ...
     def __len__(self) -> int: ...
 
 # Relations whose names are not known statically: Any in every slot (README,
