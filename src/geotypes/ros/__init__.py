@@ -14,7 +14,8 @@ documented semantics, and relations become messages of a class you give:
 A tf frame ``F`` is body ``F`` with point ``F`` and orientation frame ``F``;
 quaternions are the messages' ``x, y, z, w`` fields (scalar last); stamps are
 integer nanoseconds. Bags (``read_tf``, ``read_odometry``, ``read_wrenches``,
-``write_bag``) and ``message_classes`` (rosbags' classes, no ROS install) need
+``write_bag``, and ``read_temporal``: a whole bag as a ``TemporalRelationGraph``) and
+``message_classes`` (rosbags' classes, no ROS install) need
 ``rosbags``: ``pip install 'geotypes[ros]'``.
 """
 
@@ -44,6 +45,7 @@ from geotypes.ros._messages import (
     to_twist_stamped,
     to_wrench_stamped,
 )
+from geotypes.ros._temporal import read_temporal
 
 __all__ = [
     "RosError",
@@ -57,6 +59,7 @@ __all__ = [
     "from_wrench_stamped",
     "message_classes",
     "read_odometry",
+    "read_temporal",
     "read_tf",
     "read_wrenches",
     "stamp_of",
