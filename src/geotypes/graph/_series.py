@@ -23,7 +23,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from geotypes._conventions import rotation_vector_from_matrix
-from geotypes._kernels import _exp_se3, _exp_so3
 
 __all__ = ["Located", "Problem", "Series", "State", "interpolate", "locate", "log_se3"]
 
@@ -79,13 +78,13 @@ class State:
 
     stamps: Stamps
     numbers: Array
-    cache: dict[str, Array] = field(default_factory=dict)
+    cache: dict[str, Any] = field(default_factory=dict)
 
     def segments(self, family: str, law: str) -> Array:
         """log(X_k⁻¹ X_{k+1}) of each pair of neighbours: rotation vectors (``"mixed"``
         and orientations) or body twists (``"screw"`` on poses)."""
-        key = f"{family}:{law}"
-        found = self.cache.get(key)
+        key = f"log:{family}:{law}"
+        found: Array | None = self.cache.get(key)
         if found is not None:
             return found
         x = self.numbers
@@ -101,6 +100,88 @@ class State:
             value = log_so3(np.swapaxes(rot[:-1], -1, -2) @ rot[1:])
         self.cache[key] = value
         return value
+
+    def prepared(self, family: str, law: str) -> Array:
+        """Per sample k, one row of the terms of X_k exp(s xi_k) that do not depend on s
+        (``TERMS``): a query then costs one gather and a few products per stamp. The last
+        sample's row has zero terms (it is only ever read at s = 0)."""
+        key = f"terms:{family}:{law}"
+        found: Array | None = self.cache.get(key)
+        if found is not None:
+            return found
+        x = self.numbers
+        n = len(x)
+        rotation = x[:, :3, :3] if family == "Pose" else x
+        table = np.zeros((n, _WIDTH[family, law]))
+        table[:, :9] = rotation.reshape(n, 9)
+        if family == "Pose":
+            table[:, 9:12] = x[:, :3, 3]
+        if n > 1:
+            logs = self.segments(family, law)
+            phi = logs[:, 3:] if logs.shape[-1] == 6 else logs
+            k = _hat(phi)
+            m1 = rotation[:-1] @ k
+            m2 = m1 @ k
+            start = 12 if family == "Pose" else 9
+            table[:-1, start : start + 9] = m1.reshape(-1, 9)
+            table[:-1, start + 9 : start + 18] = m2.reshape(-1, 9)
+            table[:-1, -1] = np.sqrt(np.sum(phi * phi, axis=-1))
+            if family == "Pose" and law == "screw":
+                rho = logs[:, :3]
+                table[:-1, 30:33] = np.einsum("nij,nj->ni", rotation[:-1], rho)
+                table[:-1, 33:36] = np.einsum("nij,nj->ni", m1, rho)
+                table[:-1, 36:39] = np.einsum("nij,nj->ni", m2, rho)
+            elif family == "Pose":
+                table[:-1, 30:33] = x[1:, :3, 3] - x[:-1, :3, 3]
+        self.cache[key] = table
+        return table
+
+    def columns(self, family: str, law: str) -> Array:
+        """``prepared`` transposed: one contiguous row per term (for batches of stamps)."""
+        key = f"columns:{family}:{law}"
+        found: Array | None = self.cache.get(key)
+        if found is None:
+            found = np.ascontiguousarray(self.prepared(family, law).T)
+            self.cache[key] = found
+        return found
+
+
+#: The terms of X_k exp(s xi_k), xi_k = [rho; phi], K = [phi]x, theta = |phi|, in the
+#: columns of one row per sample: R_k (9), p_k (3, poses), R_k K (9), R_k K^2 (9), then
+#: for "screw" R_k rho, R_k K rho, R_k K^2 rho (3 each) or for "mixed" poses
+#: p_{k+1} - p_k (3), and theta (1). With alpha = sin(s theta) / theta,
+#: beta = (1 - cos(s theta)) / theta^2, gamma = (s theta - sin(s theta)) / theta^3:
+#: R(s) = R_k + alpha R_k K + beta R_k K^2 (Rodrigues, rotated by R_k);
+#: "screw": p(s) = p_k + s R_k rho + beta R_k K rho + gamma R_k K^2 rho (R_k J(s) s rho);
+#: "mixed": p(s) = p_k + s (p_{k+1} - p_k). Exact at s = 0: alpha = beta = gamma = 0.
+_WIDTH = {
+    ("Pose", "screw"): 40,
+    ("Pose", "mixed"): 34,
+    ("Orientation", "screw"): 28,
+    ("Orientation", "mixed"): 28,
+}
+
+
+def _hat(w: Array) -> Array:
+    out = np.zeros((*w.shape[:-1], 3, 3))
+    out[..., 0, 1], out[..., 0, 2] = -w[..., 2], w[..., 1]
+    out[..., 1, 0], out[..., 1, 2] = w[..., 2], -w[..., 0]
+    out[..., 2, 0], out[..., 2, 1] = -w[..., 1], w[..., 0]
+    return out
+
+
+def _coefficients(s: Any, theta: Any) -> tuple[Any, Any, Any]:
+    """alpha, beta, gamma of ``Segments`` at fractions s, stable for small angles."""
+    x = s * theta
+    alpha = s * np.sinc(x / np.pi)
+    half = np.sinc(x / (2.0 * np.pi))
+    beta = 0.5 * s * s * half * half
+    small = np.abs(x) < 1e-2
+    x2 = x * x
+    series = 1.0 / 6.0 - x2 / 120.0 + x2 * x2 / 5040.0
+    safe = np.where(small, 1.0, x)
+    gamma = s * s * s * np.where(small, series, (safe - np.sin(safe)) / (safe * safe * safe))
+    return alpha, beta, gamma
 
 
 class Problem(NamedTuple):
@@ -129,24 +210,24 @@ def locate(
     n = len(stamps)
     if n == 0:
         return Problem("geo-time-empty", int(t) if scalar else int(t[0]))
-    oldest, newest = int(stamps[0]), int(stamps[-1])
     if scalar:
-        if t < oldest:
+        k = int(stamps.searchsorted(t, "right")) - 1
+        if k < 0:
             return Problem("geo-time-extrapolation", t, direction="past")
-        if t > newest:
-            if law == "hold" and max_gap is not None and t - newest <= max_gap:
-                return Located(n - 1, 0.0, False)
-            return Problem("geo-time-extrapolation", t, direction="future")
-        k = int(np.searchsorted(stamps, t, side="right")) - 1
         before = int(stamps[k])
         if before == t:
             return Located(k, 0.0, True)
+        if k == n - 1:
+            if law == "hold" and max_gap is not None and t - before <= max_gap:
+                return Located(k, 0.0, False)
+            return Problem("geo-time-extrapolation", t, direction="future")
         after = int(stamps[k + 1])
         if law == "none" or (max_gap is not None and after - before > max_gap):
             return Problem("geo-time-gap", t, before, after)
         if law == "hold":
             return Located(k, 0.0, False)
         return Located(k, (t - before) / (after - before), False)
+    oldest, newest = int(stamps[0]), int(stamps[-1])
     past = t < oldest
     if past.any():
         return Problem("geo-time-extrapolation", int(t[np.argmax(past)]), direction="past")
@@ -211,54 +292,73 @@ def interpolate(state: State, family: str, law: str, where: Located, scalar: boo
         if law == "linear":
             one: Array = x[k] + s * (x[k + 1] - x[k])
             return one
-        logs = state.segments(family, law)
+        row = state.prepared(family, law)[k].tolist()
+        alpha, beta, gamma = _coefficients_one(s, row[-1])
+        start = 12 if family == "Pose" else 9
+        r = [row[i] + alpha * row[start + i] + beta * row[start + 9 + i] for i in range(9)]
         if family == "Orientation":
-            single: Array = x[k] @ _exp_so3(s * logs[k])
-            return single
-        t0 = x[k]
-        out = np.empty((4, 4))
-        out[3] = (0.0, 0.0, 0.0, 1.0)
+            return np.array((r[0:3], r[3:6], r[6:9]))
         if law == "screw":
-            r_step, p_step = _exp_se3(s * logs[k])
-            out[:3, :3] = t0[:3, :3] @ r_step
-            out[:3, 3] = t0[:3, :3] @ p_step + t0[:3, 3]
+            p = [
+                row[9 + i] + s * row[30 + i] + beta * row[33 + i] + gamma * row[36 + i]
+                for i in range(3)
+            ]
         else:
-            out[:3, :3] = t0[:3, :3] @ _exp_so3(s * logs[k])
-            out[:3, 3] = t0[:3, 3] + s * (x[k + 1, :3, 3] - t0[:3, 3])
-        return out
+            p = [row[9 + i] + s * row[30 + i] for i in range(3)]
+        return np.array(
+            (
+                (r[0], r[1], r[2], p[0]),
+                (r[3], r[4], r[5], p[1]),
+                (r[6], r[7], r[8], p[2]),
+                (0.0, 0.0, 0.0, 1.0),
+            )
+        )
     if law in ("hold", "none"):
         held: Array = x[k]
         return held
-    n = len(x)
-    k1 = np.minimum(k + 1, n - 1)
     s = where.s
-    core = x.ndim - 1
     if law == "linear":
-        sb = s.reshape(-1, *(1,) * core)
-        result: Array = x[k] + sb * (x[k1] - x[k])
-    else:
-        logs = state.segments(family, law)
-        if len(logs) == 0:
-            first: Array = x[k]
-            return first
-        seg = logs[np.minimum(k, n - 2)] * s[:, None]
-        if family == "Orientation":
-            result = x[k] @ _exp_so3(seg)
-        else:
-            t0 = x[k]
-            result = np.empty((len(k), 4, 4))
-            result[:, 3] = (0.0, 0.0, 0.0, 1.0)
-            if law == "screw":
-                r_step, p_step = _exp_se3(seg)
-                result[:, :3, :3] = t0[:, :3, :3] @ r_step
-                result[:, :3, 3] = np.einsum("nij,nj->ni", t0[:, :3, :3], p_step) + t0[:, :3, 3]
-            else:
-                result[:, :3, :3] = t0[:, :3, :3] @ _exp_so3(seg)
-                result[:, :3, 3] = t0[:, :3, 3] + s[:, None] * (x[k1, :3, 3] - t0[:, :3, 3])
-    exact = where.exact
-    if exact.any():
-        result[exact] = x[k[exact]]
+        k1 = np.minimum(k + 1, len(x) - 1)
+        sb = s.reshape(-1, *(1,) * (x.ndim - 1))
+        linear: Array = x[k] + sb * (x[k1] - x[k])
+        return linear
+    columns = state.columns(family, law)
+    rows = np.take(columns, k, axis=1)  # one gather: (terms, N), each term contiguous
+    alpha, beta, gamma = _coefficients(s, rows[-1])
+    start = 12 if family == "Pose" else 9
+    rotation = rows[start : start + 9] * alpha
+    rotation += rows[start + 9 : start + 18] * beta
+    rotation += rows[:9]
+    n = len(k)
+    if family == "Orientation":
+        oriented: Array = np.ascontiguousarray(rotation.T).reshape(n, 3, 3)
+        return oriented
+    shift = rows[30:33] * s
+    shift += rows[9:12]
+    if law == "screw":
+        shift += rows[33:36] * beta
+        shift += rows[36:39] * gamma
+    result: Array = np.empty((n, 4, 4))
+    flat = result.reshape(n, 16)
+    flat[:, [0, 1, 2, 4, 5, 6, 8, 9, 10]] = rotation.T
+    flat[:, [3, 7, 11]] = shift.T
+    flat[:, 12:] = (0.0, 0.0, 0.0, 1.0)
     return result
+
+
+def _coefficients_one(s: float, theta: float) -> tuple[float, float, float]:
+    """``_coefficients`` on floats (one stamp)."""
+    x = s * theta
+    if abs(x) < 1e-2:
+        x2 = x * x
+        return (
+            s * (1.0 - x2 / 6.0 + x2 * x2 / 120.0),
+            0.5 * s * s * (1.0 - x2 / 12.0 + x2 * x2 / 360.0),
+            s * s * s * (1.0 / 6.0 - x2 / 120.0 + x2 * x2 / 5040.0),
+        )
+    sin = math.sin(x)
+    half = math.sin(x / 2.0)
+    return sin / theta, 2.0 * half * half / (theta * theta), (x - sin) / (theta * theta * theta)
 
 
 #: The initial capacity of a series' buffers.
