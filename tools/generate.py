@@ -13,7 +13,7 @@ import argparse
 import inspect
 import re
 import sys
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,6 +29,7 @@ STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
 PY_TYPED = STUB_DIR / "py.typed"
 README = ROOT / "README.md"
+TIME_GUIDE = ROOT / "docs" / "time-guide.md"
 
 #: Extra constructors (class methods taking names then arrays), per class.
 ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -595,6 +596,28 @@ def stub_temporal() -> list[str]:
         "    ) -> None: ...",
         "",
         "",
+        "class TimeError(SemanticError):",
+        '    """A refusal of TemporalRelationGraph (geo-time-...), with structured fields."""',
+        "    relation: str | None",
+        "    requested: int | None",
+        "    oldest: int | None",
+        "    newest: int | None",
+        "    direction: str | None",
+        "    before: int | None",
+        "    after: int | None",
+        "    index: int | None",
+        "    stamp: int | None",
+        "    oldest_kept: int | None",
+        "    fixed_body: str | None",
+        "    path: tuple[str, ...] | None",
+        "    needed: str | None",
+        "    window: tuple[int, int] | None",
+        "    coord_frame: str | None",
+        "    value: object",
+        "    law: str | None",
+        "    allowed: tuple[str, ...] | None",
+        "",
+        "",
         "class Difference:",
         '    """A declared finite difference of stored poses over interval_ns."""',
         "    @property",
@@ -686,6 +709,7 @@ def render_stub() -> str:
         "RelationGraph",
         "Stamped",
         "TemporalRelationGraph",
+        "TimeError",
     ]
     exports = sorted(
         [
@@ -871,6 +895,18 @@ SECTIONS = {"relations": relations_table, "operations": operations_table, "codes
 SECTIONS["graph_codes"] = graph_codes_table
 
 
+def time_codes_table() -> str:
+    rows = [
+        (code(c.name), c.description, ", ".join(f"`{f}`" for f in rules.TIME_FIELDS[c.name]))
+        for c in rules.TIME_CODES
+    ]
+    return table(("code", "TemporalRelationGraph refuses when", "fields"), rows)
+
+
+#: Generated sections of docs/time-guide.md (the README's "Time" section, to integrate).
+TIME_SECTIONS = {"time_codes": time_codes_table}
+
+
 def begin(name: str) -> str:
     return f"<!-- BEGIN GENERATED: {name} -->"
 
@@ -879,10 +915,12 @@ def end(name: str) -> str:
     return f"<!-- END GENERATED: {name} -->"
 
 
-def render_readme(current: str | None) -> str:
+def render_readme(
+    current: str | None, sections: dict[str, Callable[[], str]] | None = None
+) -> str:
     """README.md with only the text between each pair of markers replaced."""
     text = current if current is not None else "# geotypes\n"
-    for name, render in SECTIONS.items():
+    for name, render in (SECTIONS if sections is None else sections).items():
         block = f"{begin(name)}\n{render()}\n{end(name)}"
         pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
         if pattern.search(text) is not None:
@@ -909,10 +947,12 @@ def outputs() -> list[Output]:
     if errors:
         raise SystemExit("rules table inconsistent:\n  " + "\n  ".join(errors))
     readme = README.read_text(encoding="utf-8") if README.exists() else None
+    guide = TIME_GUIDE.read_text(encoding="utf-8") if TIME_GUIDE.exists() else None
     return [
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
         Output(README, render_readme(readme)),
+        Output(TIME_GUIDE, render_readme(guide, TIME_SECTIONS)),
     ]
 
 

@@ -27,6 +27,7 @@ from geotypes._frame import Frame as Frame
 from geotypes.graph._errors import GraphWarning as GraphWarning
 from geotypes.graph._stamped import Difference as Difference
 from geotypes.graph._stamped import Stamped as Stamped
+from geotypes.graph._time_errors import TimeError as TimeError
 from geotypes.rules import RELATIONS as _RELATIONS
 
 if TYPE_CHECKING:
@@ -78,6 +79,7 @@ __all__ = [
     "SemanticError",
     "Stamped",
     "TemporalRelationGraph",
+    "TimeError",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -116,6 +118,7 @@ _LAZY = {
             "TemporalRelationGraph",
             "Difference",
             "Stamped",
+            "TimeError",
             "checked",
             *_ANY_NAMES,
         )

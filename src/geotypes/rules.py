@@ -1396,6 +1396,22 @@ TIME_CODES: Final[tuple[Code, ...]] = (
     Code("geo-time-interpolation", "an interpolation law that does not fit the series' kind"),
 )
 
+#: The structured fields each temporal refusal carries (beside .code and .operation).
+TIME_FIELDS: Final[dict[str, tuple[str, ...]]] = {
+    "geo-time-extrapolation": ("relation", "requested", "oldest", "newest", "direction"),
+    "geo-time-empty": ("relation",),
+    "geo-time-gap": ("relation", "before", "after"),
+    "geo-time-order": ("relation", "index"),
+    "geo-time-window": ("relation", "stamp", "oldest_kept"),
+    "geo-time-duplicate": ("relation", "stamp"),
+    "geo-time-static": ("relation",),
+    "geo-time-fixed-body": ("fixed_body", "path"),
+    "geo-time-estimate": ("needed", "window"),
+    "geo-time-moving-frame": ("relation", "coord_frame"),
+    "geo-time-stamp": ("value",),
+    "geo-time-interpolation": ("relation", "law", "allowed"),
+}
+
 #: The message of each temporal refusal; fields are already quoted where they are names.
 TIME_MESSAGES: Final[dict[str, str]] = {
     "geo-time-extrapolation": (

@@ -56,6 +56,7 @@ __all__ = [
     "SemanticError",
     "Stamped",
     "TemporalRelationGraph",
+    "TimeError",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -1133,6 +1134,28 @@ class Stamped(Generic[_RelationT]):
     def __init__(
         self, relation: _RelationT, stamp: Any, source: str | None = None
     ) -> None: ...
+
+
+class TimeError(SemanticError):
+    """A refusal of TemporalRelationGraph (geo-time-...), with structured fields."""
+    relation: str | None
+    requested: int | None
+    oldest: int | None
+    newest: int | None
+    direction: str | None
+    before: int | None
+    after: int | None
+    index: int | None
+    stamp: int | None
+    oldest_kept: int | None
+    fixed_body: str | None
+    path: tuple[str, ...] | None
+    needed: str | None
+    window: tuple[int, int] | None
+    coord_frame: str | None
+    value: object
+    law: str | None
+    allowed: tuple[str, ...] | None
 
 
 class Difference:

@@ -1,0 +1,68 @@
+"""The time documentation says what the code does.
+
+docs/time.md is the contract, copied; every Python snippet of docs/time-guide.md (the
+README's "Time" section) passes mypy with the plugin and runs; each refusal code has its
+error class, and the fields the table lists.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from geotypes import rules
+from geotypes.graph import _time_errors
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+CONTRACT = ROOT.parent / "shared" / "design" / "time.md"
+GUIDE = ROOT / "docs" / "time-guide.md"
+
+
+def test_contract_copy_is_current() -> None:
+    if not CONTRACT.exists():
+        pytest.skip("the shared design folder is not beside this checkout")
+    assert (ROOT / "docs" / "time.md").read_text() == CONTRACT.read_text()
+
+
+def test_every_code_has_its_class_and_fields() -> None:
+    classes = {cls.time_code: cls for cls in _time_errors.TimeError.__subclasses__()}
+    assert set(classes) == {c.name for c in rules.TIME_CODES} == set(rules.TIME_FIELDS)
+    assert set(rules.TIME_MESSAGES) == set(classes)
+    for code, cls in classes.items():
+        error = cls("message", operation="op")
+        assert error.code == code
+        for name in rules.TIME_FIELDS[code]:
+            assert hasattr(error, name), (code, name)
+
+
+def test_the_guide_snippets_check_and_run(tmp_path: Path) -> None:
+    text = GUIDE.read_text()
+    snippets = [block.split("```")[0] for block in text.split("```python\n")[1:]]
+    assert len(snippets) >= 2
+    for index, snippet in enumerate(snippets):
+        path = tmp_path / f"snippet_{index}.py"
+        path.write_text(snippet)
+        checked = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "mypy",
+                "--config-file",
+                str(ROOT / "pyproject.toml"),
+                "--cache-dir",
+                str(tmp_path / "cache"),
+                str(path),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=300,
+            check=False,
+        )
+        assert checked.returncode == 0, checked.stdout + checked.stderr
+        ran = subprocess.run(
+            [sys.executable, str(path)], capture_output=True, text=True, timeout=120, check=False
+        )
+        assert ran.returncode == 0, ran.stderr
