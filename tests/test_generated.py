@@ -33,8 +33,10 @@ def _stub_classes() -> dict[str, dict[str, list[str]]]:
             for item in node.body:
                 if isinstance(item, ast.FunctionDef) and item.name not in members:
                     args = item.args
-                    names = [a.arg for a in (*args.posonlyargs, *args.args, *args.kwonlyargs)]
-                    names += [a.arg for a in (args.vararg, args.kwarg) if a is not None]
+                    names = [a.arg for a in (*args.posonlyargs, *args.args)]
+                    names += [args.vararg.arg] if args.vararg is not None else []
+                    names += [a.arg for a in args.kwonlyargs]  # in inspect.signature's order
+                    names += [args.kwarg.arg] if args.kwarg is not None else []
                     members[item.name] = names[1:]  # without self / cls
             classes[node.name] = members
     return classes

@@ -706,6 +706,7 @@ def render_stub() -> str:
     graph_exports = [
         "Difference",
         "GraphWarning",
+        "Readiness",
         "RelationGraph",
         "Stamped",
         "TemporalRelationGraph",

@@ -26,6 +26,7 @@ from geotypes._errors import SemanticError as SemanticError
 from geotypes._frame import Frame as Frame
 from geotypes.graph._errors import GraphWarning as GraphWarning
 from geotypes.graph._stamped import Difference as Difference
+from geotypes.graph._stamped import Readiness as Readiness
 from geotypes.graph._stamped import Stamped as Stamped
 from geotypes.graph._time_errors import TimeError as TimeError
 from geotypes.rules import RELATIONS as _RELATIONS
@@ -75,6 +76,7 @@ __all__ = [
     "PoseCoord",
     "Position",
     "PositionCoord",
+    "Readiness",
     "RelationGraph",
     "SemanticError",
     "Stamped",
@@ -119,6 +121,7 @@ _LAZY = {
             "Difference",
             "Stamped",
             "TimeError",
+            "Readiness",
             "checked",
             *_ANY_NAMES,
         )

@@ -52,6 +52,7 @@ __all__ = [
     "Position",
     "PositionCoord",
     "ROTATION_TOLERANCE",
+    "Readiness",
     "RelationGraph",
     "SemanticError",
     "Stamped",
