@@ -216,3 +216,22 @@ def test_graph_refusals_still_apply() -> None:
     with pytest.raises(GraphDuplicateError):
         tg.add_series(three(), STAMPS + 1000)
     assert state(tg) == before
+
+
+def test_streaming_queries_reuse_segment_terms_across_appends() -> None:
+    """Each append publishes a new state; a query's per-segment terms carry over, so a
+    query after an append computes only the new segment (and answers as a fresh graph)."""
+    tg = TemporalRelationGraph(window_ns=500)
+    fresh = TemporalRelationGraph()
+    rng = np.random.default_rng(5)
+    for i in range(40):
+        sample = base_in_map(poses(rng.normal(size=3), rng.normal(size=3))[0])
+        tg.append(sample, 100 * i)
+        fresh.append(sample, 100 * i)
+        if i:
+            t = 100 * i - 37
+            got = tg.pose("b", "b", "Base", "m", "m", "Map", at=t)
+            want = fresh.pose("b", "b", "Base", "m", "m", "Map", at=np.array([t]))
+            assert np.allclose(np.asarray(got.relation), np.asarray(want.relation)[0], atol=1e-12)
+    rows = next(iter(tg._items.values())).state.cache["rows:Pose:mixed"]  # type: ignore[union-attr]
+    assert len(rows) <= 2 * 6 + 16

@@ -136,6 +136,35 @@ class State:
         self.cache[key] = table
         return table
 
+    def row(self, family: str, law: str, k: int) -> list[float]:
+        """Row ``k`` of ``prepared`` without computing the whole table: one segment's terms,
+        cached by its first stamp (``rows``, carried over to the next state by ``push`` and
+        ``trim``: appending keeps the cost of a streaming query independent of the length)."""
+        table: Array | None = self.cache.get(f"terms:{family}:{law}")
+        if table is not None:
+            found: list[float] = table[k].tolist()
+            return found
+        rows: dict[int, list[float]] = self.cache.setdefault(f"rows:{family}:{law}", {})
+        key = int(self.stamps[k])
+        cached = rows.get(key)
+        if cached is None:
+            pair = State(self.stamps[k : k + 2], self.numbers[k : k + 2])
+            cached = pair.prepared(family, law)[0].tolist()
+            rows[key] = cached
+        return cached
+
+    def carried(self, stamps: Stamps, numbers: Array) -> State:
+        """A later state of the same samples plus newer ones (or fewer older ones): the
+        per-segment rows stay valid (they are keyed by stamp), nothing else does."""
+        state = State(stamps, numbers)
+        for key, rows in self.cache.items():
+            if key.startswith("rows:"):
+                if len(rows) > 2 * len(stamps) + 16:  # drop segments no longer kept
+                    first = int(stamps[0]) if len(stamps) else 0
+                    rows = {t: r for t, r in rows.items() if t >= first}
+                state.cache[key] = rows
+        return state
+
     def columns(self, family: str, law: str) -> Array:
         """``prepared`` transposed: one contiguous row per term (for batches of stamps)."""
         key = f"columns:{family}:{law}"
@@ -292,7 +321,7 @@ def interpolate(state: State, family: str, law: str, where: Located, scalar: boo
         if law == "linear":
             one: Array = x[k] + s * (x[k + 1] - x[k])
             return one
-        row = state.prepared(family, law)[k].tolist()
+        row = state.row(family, law, k)
         alpha, beta, gamma = _coefficients_one(s, row[-1])
         start = 12 if family == "Pose" else 9
         r = [row[i] + alpha * row[start + i] + beta * row[start + 9 + i] for i in range(9)]
@@ -372,6 +401,8 @@ class Series:
     what they got: a consistent pair of arrays, whatever is appended meanwhile.
     """
 
+    _state: State
+
     def __init__(
         self,
         kind: str,
@@ -398,10 +429,13 @@ class Series:
         self._end = len(stamps)
         self._publish()
 
-    def _publish(self) -> None:
-        self._state = State(
-            self._stamps[self._start : self._end], self._numbers[self._start : self._end]
-        )
+    def _publish(self, carry: bool = False) -> None:
+        stamps = self._stamps[self._start : self._end]
+        numbers = self._numbers[self._start : self._end]
+        if carry:
+            self._state = self._state.carried(stamps, numbers)
+        else:
+            self._state = State(stamps, numbers)
 
     @property
     def state(self) -> State:
@@ -418,7 +452,7 @@ class Series:
         drop = min(drop, len(stamps) - 1)
         if drop > 0:
             self._start += drop
-            self._publish()
+            self._publish(carry=True)
 
     def push(self, stamp: int, numbers: Array) -> None:
         """Append a sample newer than every sample (the streaming case: no copy)."""
@@ -433,7 +467,7 @@ class Series:
         self._stamps[self._end] = stamp
         self._numbers[self._end] = numbers
         self._end += 1
-        self._publish()
+        self._publish(carry=True)
 
     def insert(self, index: int, stamp: int, numbers: Array, replace: bool) -> None:
         """Insert (or replace) a sample at ``index``: new arrays, old readers unaffected."""
