@@ -67,7 +67,8 @@ def test_stub_matches_runtime() -> None:
             runtime = list(inspect.signature(getattr(cls, member)).parameters)
             if not isinstance(attr, classmethod) and runtime and runtime[0] == "self":
                 runtime = runtime[1:]
-            by_frames = member == "of" or (name == "RelationGraph" and member in KINDS)
+            graphs = ("RelationGraph", "TemporalRelationGraph")
+            by_frames = member == "of" or (name in graphs and member in KINDS)
             if by_frames and "coord" not in params:
                 # ``of`` and the graph's queries take coord= at run time everywhere: where
                 # the stub's first overload has none, for another overload (frames) or to

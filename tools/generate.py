@@ -546,9 +546,12 @@ def stub_graph_query(method: str, relation: rules.Relation) -> list[str]:
     ]
 
 
-def stub_graph_query_by_frames(method: str, relation: rules.Relation) -> list[str]:
+def stub_graph_query_by_frames(
+    method: str, relation: rules.Relation, keywords: Sequence[str] = (), stamped: bool = False
+) -> list[str]:
     """The query by frames (``graph.pose(tcp, base)``): the mapping of ``of``, the last
-    overload (which carries the docstring) Any in every slot."""
+    overload (which carries the docstring) Any in every slot. A temporal query adds its
+    ``keywords`` (``at=``, ...) and returns ``Stamped[...]``."""
     mapping = rules.FRAME_MAPPINGS[relation.name]
     lines: list[str] = []
     variants = [("literal", c) for c in _of_coord_variants(mapping)]
@@ -556,10 +559,16 @@ def stub_graph_query_by_frames(method: str, relation: rules.Relation) -> list[st
     for variant, coord in variants:
         frames, args = frame_params(mapping, variant, coord=coord)
         params = ["self", *(f"{o}: {frames[o]}" for o in mapping.frames), "/"]
+        if coord or keywords:
+            params.append("*")
         if coord:
             default = " = ..." if variant == "str" and mapping.coord == "default" else ""
-            params += ["*", f"coord: {frames['coord']}{default}"]
-        sig = f"    def {method}({', '.join(params)}) -> {generic(relation.name, args)}:"
+            params += [f"coord: {frames['coord']}{default}"]
+        params += list(keywords)
+        result = generic(relation.name, args)
+        if stamped:
+            result = f"Stamped[{result}]"
+        sig = f"    def {method}({', '.join(params)}) -> {result}:"
         sig += " ..." if variant == "literal" else "  # type: ignore[overload-cannot-match]"
         lines += ["    @overload", sig]
     return lines
@@ -659,13 +668,17 @@ def stub_temporal_query(method: str, relation: rules.Relation) -> list[str]:
     plain = ", ".join(f"{slot}: str" for slot in slots)
     exact = generic(relation.name, [literal[slot] for slot in relation.slots])
     loose = generic(relation.name, ["Any"] * len(relation.slots))
+    by_frames = stub_graph_query_by_frames(
+        method, relation, ["at: _Stamps", *TEMPORAL_EXTRA.get(method, ())], stamped=True
+    )
     return [
         "    @overload",
         f"    def {method}(self, {params}, {keywords}) -> Stamped[{exact}]: ...",
         "    @overload",
         f"    def {method}(  # type: ignore[overload-cannot-match]",
         f"        self, {plain}, {keywords}",
-        f"    ) -> Stamped[{loose}]:",
+        f"    ) -> Stamped[{loose}]: ...",
+        *by_frames,
         f'        """{doc}"""',
     ]
 

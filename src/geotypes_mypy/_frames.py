@@ -289,6 +289,8 @@ def frame_query(method: str, relation: str, ctx: MethodContext) -> Type:
                 return ctx.default_return_type  # names from a splat: left to the runtime
             if name == "coord" and kind == ARG_NAMED:
                 coord = (typ, expr)
+            elif kind in (ARG_NAMED, ARG_NAMED_OPT):
+                continue  # a temporal query's at=, source_at=, estimate=: not a name
             else:
                 positional.append((typ, expr))
     if coord is None and not any(_fields_is_frame(t, ctx.api) for t, _ in positional):

@@ -77,8 +77,9 @@ def graph_query(fullname: str) -> Callable[[MethodContext], Type] | None:
 
 
 def graph_query_signature(fullname: str) -> Callable[[MethodSigContext], CallableType] | None:
-    """The signature hook of ``RelationGraph.<query>``: its items by frames loosened."""
+    """The signature hook of ``RelationGraph.<query>`` (and of ``TemporalRelationGraph``'s):
+    its items by frames loosened."""
     owner, _, method = fullname.rpartition(".")
-    if owner != GRAPH or method not in QUERIES:
+    if owner not in (GRAPH, TEMPORAL) or method not in QUERIES:
         return None
     return functools.partial(loosen_frame_queries, QUERIES[method])

@@ -1378,63 +1378,101 @@ class TemporalRelationGraph:
     @overload
     def position(  # type: ignore[overload-cannot-match]
         self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str, *, at: _Stamps
-    ) -> Stamped[PositionCoord[Any, Any, Any, Any, Any]]:
+    ) -> Stamped[PositionCoord[Any, Any, Any, Any, Any]]: ...
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, at: _Stamps) -> Stamped[PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]]: ...
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def position(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any] = ..., at: _Stamps) -> Stamped[PositionCoord[Any, Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def orientation(self, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, *, at: _Stamps) -> Stamped[OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]]: ...
     @overload
     def orientation(  # type: ignore[overload-cannot-match]
         self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str, *, at: _Stamps
-    ) -> Stamped[OrientationCoord[Any, Any, Any, Any, Any]]:
+    ) -> Stamped[OrientationCoord[Any, Any, Any, Any, Any]]: ...
+    @overload
+    def orientation(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, at: _Stamps) -> Stamped[OrientationCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]]: ...
+    @overload
+    def orientation(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, at: _Stamps) -> Stamped[OrientationCoord[Any, Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def pose(self, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]]: ...
     @overload
     def pose(  # type: ignore[overload-cannot-match]
         self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None
-    ) -> Stamped[PoseCoord[Any, Any, Any, Any, Any, Any, Any]]:
+    ) -> Stamped[PoseCoord[Any, Any, Any, Any, Any, Any, Any]]: ...
+    @overload
+    def pose(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody, _LitRefPoint]]: ...
+    @overload
+    def pose(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[Any, Any, Any, Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def linear_velocity(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def linear_velocity(  # type: ignore[overload-cannot-match]
         self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
-    ) -> Stamped[LinearVelocityCoord[Any, Any, Any, Any]]:
+    ) -> Stamped[LinearVelocityCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def linear_velocity(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def linear_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def angular_velocity(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def angular_velocity(  # type: ignore[overload-cannot-match]
         self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
-    ) -> Stamped[AngularVelocityCoord[Any, Any, Any]]:
+    ) -> Stamped[AngularVelocityCoord[Any, Any, Any]]: ...
+    @overload
+    def angular_velocity(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def angular_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def twist(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def twist(  # type: ignore[overload-cannot-match]
         self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
-    ) -> Stamped[TwistCoord[Any, Any, Any, Any]]:
+    ) -> Stamped[TwistCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def twist(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def twist(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def force(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def force(  # type: ignore[overload-cannot-match]
         self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
-    ) -> Stamped[ForceCoord[Any, Any, Any]]:
+    ) -> Stamped[ForceCoord[Any, Any, Any]]: ...
+    @overload
+    def force(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def force(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[ForceCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The force on body applied by ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def torque(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def torque(  # type: ignore[overload-cannot-match]
         self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
-    ) -> Stamped[TorqueCoord[Any, Any, Any, Any]]:
+    ) -> Stamped[TorqueCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def torque(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def torque(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[TorqueCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
     def wrench(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def wrench(  # type: ignore[overload-cannot-match]
         self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
-    ) -> Stamped[WrenchCoord[Any, Any, Any, Any]]:
+    ) -> Stamped[WrenchCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def wrench(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def wrench(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[WrenchCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     def snapshot(self, at: int) -> RelationGraph:
         """Every relation at one stamp, as a RelationGraph."""

@@ -241,3 +241,25 @@ def test_explain_shows_each_interpolation() -> None:
     namespace: dict[str, Any] = {}
     exec(text, namespace)  # the code runs, with the interpolated numbers
     assert np.allclose(np.asarray(namespace["result"]), numbers(tg.pose(*CAMERA, at=25 * 10**7)))
+
+
+def test_queries_by_frames_equal_the_long_queries() -> None:
+    from geotypes import Difference, Frame
+
+    tg, _ = turn_graph()
+    camera, base, world = Frame("c", "Camera"), Frame("b", "Base"), Frame("m", "Map")
+    t = np.array([0, 3 * 10**8])
+    assert tg.pose(camera, world, at=t).relation == tg.pose(*CAMERA, at=t).relation
+    assert (
+        tg.position(camera, world, at=5).relation
+        == tg.position("c", "Camera", "m", "Map", "m", at=5).relation
+    )
+    assert (
+        tg.orientation(camera, world, at=5).relation
+        == tg.orientation("c", "Camera", "m", "Map", at=5).relation
+    )
+    by_frames = tg.twist(base, world, coord=world, at=5 * 10**8, estimate=Difference(10**6))
+    long = tg.twist("b", "Base", "Map", "m", at=5 * 10**8, estimate=Difference(10**6))
+    assert by_frames.relation == long.relation
+    travel = tg.pose(camera, world, at=10**9, source_at=0, fixed_body="Map")
+    assert travel.relation == tg.pose(*CAMERA, at=0).relation

@@ -1125,27 +1125,33 @@ def _pose_inv(t: Any) -> Any:
 
 
 def _install_queries() -> None:
-    """One method per query kind: the slot names, then ``at=`` (and ``source_at=`` and
-    ``fixed_body=`` for poses, ``estimate=`` for velocities)."""
+    """One method per query kind: the long names (slot order, keywords are slot names) or
+    frames (``tg.pose(tcp, base, at=t)``, ``coord=`` as ``RelationGraph``'s, mapped by
+    ``_frames.by_frames``), then ``at=`` (and ``source_at=`` and ``fixed_body=`` for poses,
+    ``estimate=`` for velocities)."""
+    from geotypes.graph import _frames
+
     for kind, semantic in _plan.KINDS.items():
-        row = rules.RELATIONS[semantic + "Coord"]
-        slots = list(row.slots)
-        if row.pinned:
-            slots.remove("coord_frame")
-        params = ", ".join(slots)
+        relation = semantic + "Coord"
+        row = rules.RELATIONS[relation]
+        slots = [slot for slot in row.slots if row.pinned is None or slot != row.pinned[0]]
+        params = ", ".join([*slots[:2], *(f"{slot}=_ABSENT" for slot in slots[2:])])
         names = ", ".join(slots) + ","
-        if row.pinned:
-            names += f" {slots[-2]},"
+        if row.pinned is not None:
+            names += f" {row.pinned[1]},"
         extra, passed = "", ""
         if kind in _TRAVEL:
             extra, passed = ", source_at=None, fixed_body=None", ", source_at, fixed_body"
         elif kind in _VELOCITIES:
             extra, passed = ", estimate=None", ", estimate=estimate"
+        frames = f"_by_frames({kind!r}, {relation!r}, ({', '.join(slots)},), coord)"
         source = (
-            f"def {kind}(self, {params}, *, at{extra}):\n"
+            f"def {kind}(self, {params}, *, at, coord=_ABSENT{extra}):\n"
+            f"    if {slots[-1]} is _ABSENT or coord is not _ABSENT:\n"
+            f"        return self._query({kind!r}, {frames}, at{passed})\n"
             f"    return self._query({kind!r}, ({names}), at{passed})\n"
         )
-        namespace: dict[str, Any] = {}
+        namespace: dict[str, Any] = dict(_frames.NAMESPACE)
         exec(compile(source, f"<geotypes temporal {kind}>", "exec"), namespace)
         method = namespace[kind]
         method.__qualname__ = f"TemporalRelationGraph.{kind}"

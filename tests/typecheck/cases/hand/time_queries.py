@@ -3,7 +3,7 @@
 import numpy as np
 from typing_extensions import reveal_type
 
-from geotypes import Difference, PoseCoord, Stamped, TemporalRelationGraph
+from geotypes import Difference, Frame, PoseCoord, Stamped, TemporalRelationGraph
 
 
 def build() -> TemporalRelationGraph:
@@ -56,3 +56,21 @@ def broken_compose_on_relation() -> None:
     # E[geo-body]: PoseCoord.compose: the body of the argument must equal the reference body of the subject (expected "Map", given "Camera")
     # N: hint: these operands fit PoseCoord.compose with the subject and the argument swapped
     base.compose(camera)
+
+
+def static_frames(tg: TemporalRelationGraph) -> None:
+    camera = Frame("c", "Camera")
+    world = Frame("m", "Map")
+    # N: Revealed type is "geotypes.PoseCoord[Literal['c'], Literal['c'], Literal['Camera'], Literal['m'], Literal['m'], Literal['Map'], Literal['m']]"
+    reveal_type(tg.pose(camera, world, at=5).relation)
+    # N: Revealed type is "geotypes.TwistCoord[Literal['c'], Literal['Camera'], Literal['Map'], Literal['m']]"
+    reveal_type(tg.twist(camera, world, coord=world, at=5, estimate=Difference(10)).relation)
+
+
+def correct_frames() -> None:
+    tg = build()
+    camera, world = Frame("c", "Camera"), Frame("m", "Map")
+    by_frames = tg.pose(camera, world, at=np.array([0, 10]))
+    long = tg.pose("c", "c", "Camera", "m", "m", "Map", at=np.array([0, 10]))
+    assert by_frames.relation == long.relation
+    by_frames.relation.compose(tg.pose(world, Frame("b", "Base"), at=0).relation)
