@@ -213,8 +213,10 @@ def test_graph_refusals_still_apply() -> None:
     tg = TemporalRelationGraph()
     tg.add_series(three(), STAMPS)
     before = state(tg)
-    with pytest.raises(GraphDuplicateError):
+    with pytest.raises(GraphDuplicateError) as caught:
         tg.add_series(three(), STAMPS + 1000)
+    assert caught.value.operation == "TemporalRelationGraph.add_series"
+    assert str(caught.value).startswith("TemporalRelationGraph.add_series: the PoseCoord")
     assert state(tg) == before
 
 

@@ -15,9 +15,10 @@ Contract: ``shared/design/time.md`` (``docs/time.md``), on ``graph.md``.
 
 from __future__ import annotations
 
+import contextlib
 import threading
 import warnings
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Any
 
@@ -29,6 +30,7 @@ from geotypes._relation import CoordRelation, Relation, _new, _set_names, _set_n
 from geotypes.graph import _plan
 from geotypes.graph._errors import (
     GraphDisconnectedError,
+    GraphError,
     GraphKindError,
     GraphMissingError,
     GraphShapeError,
@@ -249,7 +251,8 @@ class TemporalRelationGraph:
                 raise self._static_error(
                     operation, rel, "the {} is already a series: it cannot also be static"
                 )
-            self._graph.add(coord, static=True, source=source)
+            with _relabelled(operation):
+                self._graph.add(coord, static=True, source=source)
             number = self._number(rel)
             assert number is not None
             self._items[number] = _Static(coord, source)
@@ -325,7 +328,8 @@ class TemporalRelationGraph:
                 operation, rel, "the {} is already static: it cannot also be a series"
             )
         representative = coord if coord.batch_shape == () else coord[-1] if len(coord) else coord
-        self._graph.add(representative, static=False, source=series.source)
+        with _relabelled(operation):
+            self._graph.add(representative, static=False, source=series.source)
         number = self._number(rel)
         assert number is not None
         if self.window_ns is not None and len(series):
@@ -1101,6 +1105,20 @@ class TemporalRelationGraph:
             f"TemporalRelationGraph({series} series, {len(self._items) - series} static, "
             f"window_ns={self.window_ns})"
         )
+
+
+@contextlib.contextmanager
+def _relabelled(operation: str) -> Iterator[None]:
+    """A refusal of the underlying ``RelationGraph.add`` named as the temporal call."""
+    try:
+        yield
+    except GraphError as error:
+        label = error.operation
+        if not str(error).startswith(label):
+            raise
+        error.args = (operation + str(error)[len(label) :],)
+        error.operation = operation
+        raise
 
 
 def _pinned(kind: str, names: tuple[str, ...]) -> tuple[str, ...]:
