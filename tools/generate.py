@@ -1060,9 +1060,7 @@ def end(name: str) -> str:
     return f"<!-- END GENERATED: {name} -->"
 
 
-def render_readme(
-    current: str | None, sections: dict[str, Callable[[], str]] | None = None
-) -> str:
+def render_readme(current: str | None, sections: dict[str, Callable[[], str]] | None = None) -> str:
     """README.md with only the text between each pair of markers replaced."""
     text = current if current is not None else "# geotypes\n"
     for name, render in (SECTIONS if sections is None else sections).items():
