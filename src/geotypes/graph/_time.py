@@ -461,7 +461,8 @@ class TemporalRelationGraph:
         with self._lock:
             rel = Rel(type(relation).__name__, getattr(relation, "names", ()))
             number = self._number(rel) if rel.kind in rules.RELATIONS else None
-            self._graph.remove(relation)
+            with _relabelled("TemporalRelationGraph.remove"):
+                self._graph.remove(relation)
             if number is not None:
                 self._items.pop(number, None)
             self._changed()
