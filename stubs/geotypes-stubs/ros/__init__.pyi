@@ -4,6 +4,7 @@ the writers state their convention with type variables, so that the mypy plugin 
 relation with other names (the runtime's RosError says the same); the readers take the frames
 or names (literals, roles) the caller expects and return relations typed with them."""
 
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Generic, TypeVar, overload
@@ -11,7 +12,15 @@ from typing import Any, Generic, TypeVar, overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from geotypes import Frame, PoseCoord, RelationGraph, SemanticError, TwistCoord, WrenchCoord
+from geotypes import (
+    Frame,
+    PoseCoord,
+    RelationGraph,
+    SemanticError,
+    TemporalRelationGraph,
+    TwistCoord,
+    WrenchCoord,
+)
 
 __all__ = [
     "RosError",
@@ -25,6 +34,7 @@ __all__ = [
     "from_wrench_stamped",
     "message_classes",
     "read_odometry",
+    "read_temporal",
     "read_tf",
     "read_wrenches",
     "stamp_of",
@@ -319,3 +329,14 @@ def read_wrenches(
     ref_body: str,
     point: str | None = None,
 ) -> Stamped[WrenchCoord[Any, Any, Any, Any]]: ...
+def read_temporal(
+    path: str | Path,
+    *,
+    frames: Iterable[str] | None = None,
+    odometry: Iterable[str] = (),
+    twists: Mapping[str, tuple[str, str]] | None = None,
+    tf_topics: tuple[str, str] = ("/tf", "/tf_static"),
+    window_ns: int | None = None,
+    interpolation: str | None = None,
+) -> TemporalRelationGraph:
+    """Every transform and velocity of a bag, as a temporal graph."""
