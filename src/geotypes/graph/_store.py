@@ -7,6 +7,11 @@ call per step whatever the batch size. Plans are compiled to Python once per
 query and reused until the structure changes (``add``, ``remove``, ``rigid``,
 ``attach``); ``update`` changes numbers only and keeps them.
 
+Threads: every change runs under the graph's ``_guard`` (``@writes``), structure
+readers under its lock (``@reads``), and a query with a cached plan takes no
+lock: ``_guard.read`` keeps its result only if no change ran meanwhile
+(``_guard.py`` says how, for any store built on this one).
+
 Contract: ``shared/design/graph.md`` (``docs/graph.md``).
 """
 
@@ -39,6 +44,7 @@ from geotypes.graph._errors import (
     GraphUnknownError,
     GraphWarning,
 )
+from geotypes.graph._guard import Guard, reads, writes
 from geotypes.graph._plan import RIGID, Index, Plan, Planner, Rel, describe
 
 __all__ = ["Diagnostic", "GraphWarning", "RelationGraph"]
@@ -124,12 +130,13 @@ class RelationGraph:
         self._index = Index()
         self._planner: Planner | None = None
         self._compiled: dict[tuple[str, tuple[str, ...]], Callable[[dict[int, Any]], Any]] = {}
+        self._guard = Guard()
 
     # ------------------------------------------------------------ structure
 
     def _changed(self) -> None:
         self._planner = None
-        self._compiled.clear()
+        self._compiled = {}
 
     def _plans(self) -> Planner:
         if self._planner is None:
@@ -176,6 +183,7 @@ class RelationGraph:
 
     # ------------------------------------------------------------- adding
 
+    @writes
     def attach(
         self,
         body: str,
@@ -233,6 +241,7 @@ class RelationGraph:
             given=body,
         )
 
+    @writes
     def add(self, relation: Relation, static: bool = False, source: str | None = None) -> None:
         """Store ``relation`` (any of the 18 classes); refused, the graph is unchanged."""
         operation = "RelationGraph.add"
@@ -269,6 +278,7 @@ class RelationGraph:
         entry.cycle = cycle
         self._commit(entry)
 
+    @writes
     def rigid(self, body: str, ref_body: str) -> None:
         """Declare ``body`` fixed to ``ref_body``: a zero twist, shown in drawings and explain."""
         operation = "RelationGraph.rigid"
@@ -378,9 +388,10 @@ class RelationGraph:
             raise GraphCycleError(
                 message, operation=operation, query=(rel.kind, *rel.names), residual=residual
             )
-        warnings.warn(GraphWarning(message, relation=_show(rel), residual=residual), stacklevel=4)
+        warnings.warn(GraphWarning(message, relation=_show(rel), residual=residual), stacklevel=5)
         return True
 
+    @writes
     def update(self, relation: Relation) -> None:
         """New numbers for a stored dynamic relation with exactly the same names."""
         operation = "RelationGraph.update"
@@ -408,6 +419,7 @@ class RelationGraph:
             query=(rel.kind, *rel.names),
         )
 
+    @writes
     def remove(self, relation: Relation) -> None:
         """Remove the stored relation with the semantics of ``relation``."""
         operation = "RelationGraph.remove"
@@ -450,6 +462,31 @@ class RelationGraph:
         return self._plans().plan(kind, names, operation)
 
     def _query(self, kind: str, names: tuple[str, ...]) -> Any:
+        # Guard.read inlined (the hot path): a cached plan runs without the lock and its
+        # result counts if no change ran meanwhile; otherwise the query runs locked.
+        guard = self._guard
+        version = guard.version
+        if not version & 1:
+            try:
+                run = self._compiled.get((kind, names))
+            except TypeError:  # an unhashable name
+                run = None
+            if run is not None:
+                try:
+                    result = run(self._objects)
+                except ValueError as error:
+                    if guard.version == version:
+                        raise self._shape_error(kind, run.plan) from error  # type: ignore[attr-defined]
+                except Exception:
+                    if guard.version == version:
+                        raise
+                else:
+                    if guard.version == version:
+                        return result
+        with guard.lock:
+            return self._query_locked(kind, names)
+
+    def _query_locked(self, kind: str, names: tuple[str, ...]) -> Any:
         key = (kind, names)
         try:
             run = self._compiled.get(key)
@@ -500,6 +537,7 @@ class RelationGraph:
             relations=tuple(cited),
         )
 
+    @reads
     def plan(self, kind: str, *names: str, **named: str) -> Plan:
         """The derivation of a query (names-only steps); see ``explain`` for code."""
         coordinate = bool(self._index.coordinate)
@@ -515,6 +553,7 @@ class RelationGraph:
             return False
         return True
 
+    @reads
     def explain(self, kind: str, *names: str, **named: str) -> str:
         """The derivation of a query as geotypes code that type-checks and runs."""
         from geotypes.graph._explain import explain_code
@@ -522,6 +561,7 @@ class RelationGraph:
         plan = self.plan(kind, *names, **named)
         return explain_code(plan, kind, self._entries)
 
+    @reads
     def check(self) -> list[Diagnostic]:
         """Every diagnostic of the graph: each cycle (a relation that closed one when it
         was added and that the others still derive), with its residual now."""
@@ -543,6 +583,7 @@ class RelationGraph:
 
     # ------------------------------------------------------------ drawing
 
+    @reads
     def describe(self) -> str:
         """The graph as text: bodies with their points and frames, then every relation."""
         return draw_text(self._drawing())
@@ -566,6 +607,7 @@ class RelationGraph:
         """Draw the graph to ``path`` (.svg, .png, .pdf) with Graphviz; returns the path."""
         return render_file(self.to_dot(highlight, refused), path)
 
+    @reads
     def _drawing(
         self, highlight: Sequence[str] | None = None, refused: Iterable[Relation] = ()
     ) -> Any:
@@ -583,6 +625,7 @@ class RelationGraph:
 
     # ------------------------------------------------------------ records
 
+    @reads
     def to_dict(self) -> dict[str, Any]:
         """The graph as JSON-able data (``from_dict`` reads it back, re-validating)."""
         items: list[dict[str, Any]] = []
@@ -658,6 +701,7 @@ class RelationGraph:
         """``to_dict`` as JSON text."""
         return json.dumps(self.to_dict())
 
+    @reads
     def __len__(self) -> int:
         """The number of stored relations and rigid declarations."""
         return sum(1 for e in self._entries.values() if e.what != "attach")
