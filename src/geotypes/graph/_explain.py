@@ -4,6 +4,10 @@ The code builds the stored relations the plan reads (with their numbers, exactly
 ``repr`` of a float round-trips) and applies the plan's operations one per line,
 so that mypy with the plugin checks every step and running it gives the query's
 numbers. The last line binds ``result``.
+
+Names and sources come from bags, URDFs and records: in code they are Python
+literals (``repr``), in comments and the docstring they are text only where
+that text cannot end the comment or the string, else literals too.
 """
 
 from __future__ import annotations
@@ -15,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from geotypes import rules
-from geotypes.graph._plan import RIGID, Plan, Rel, describe
+from geotypes.graph._plan import RIGID, Plan, Rel, describe, show
 
 __all__ = ["explain_code"]
 
@@ -25,8 +29,34 @@ def _variable(rel: Rel, index: int) -> str:
     return re.sub(r"(?<!^)(?=[A-Z])", "_", family).lower() + f"_{index}"
 
 
-def _names(rel: Rel) -> str:
-    return ", ".join(rules.quote(n) for n in rel.names)
+def _literal(name: str) -> str:
+    """A name as a Python literal (of the ``str`` it equals)."""
+    return repr(str(name))
+
+
+def _names(rel: Rel, names: tuple[str, ...] | None = None) -> str:
+    return ", ".join(_literal(n) for n in (rel.names if names is None else names))
+
+
+def _text(text: str) -> str:
+    """Text for a comment: itself if it cannot end the line, else its literal."""
+    return text if text.isprintable() else _literal(text)
+
+
+def _docstring(text: str) -> str:
+    """A docstring of ``text``: triple-quoted where that is the same string, else
+    its literal."""
+    lines = text.split("\n")
+    plain = "\\" not in text and '"' not in text and all(line.isprintable() for line in lines)
+    return f'"""{text}\n"""' if plain else _literal(text + "\n")
+
+
+def _asked(query: Rel) -> tuple[str, ...]:
+    """The query's names as asked: no pinned coordinate frame (it is implied)."""
+    row = rules.RELATIONS[query.kind]
+    if row.pinned is None:
+        return query.names
+    return tuple(n for s, n in zip(row.slots, query.names, strict=True) if s != row.pinned[0])
 
 
 def _numbers(value: Any) -> str:
@@ -36,14 +66,11 @@ def _numbers(value: Any) -> str:
 def explain_code(plan: Plan, kind: str, entries: Mapping[int, Any]) -> str:
     """The geotypes code of ``plan`` (a query of ``kind``)."""
     query = plan.query
-    header = [
-        f'"""RelationGraph.{kind}({_names(query)}): {plan.cost} operation'
-        f"{'s' if plan.cost != 1 else ''}.",
-        "",
-        f"The {describe(query)}.",
-        '"""',
-        "",
-    ]
+    doc = (
+        f"RelationGraph.{kind}({_names(query, _asked(query))}): {plan.cost} operation"
+        f"{'s' if plan.cost != 1 else ''}.\n\nThe {describe(query)}."
+    )
+    header = [_docstring(doc), ""]
     classes: set[str] = set()
     body: list[str] = []
     variables: list[str] = []
@@ -58,7 +85,7 @@ def explain_code(plan: Plan, kind: str, entries: Mapping[int, Any]) -> str:
                 args += ", " + _numbers(entry.relation)
             comment = "  # stored" + (", static" if entry.static else "")
             if entry.source:
-                comment += f": {entry.source}"
+                comment += f": {_text(entry.source)}"
             body.append(f"{name} = {step.rel.kind}({args}){comment}")
         elif step.how == "zero":
             classes.add(step.rel.kind)
@@ -70,16 +97,16 @@ def explain_code(plan: Plan, kind: str, entries: Mapping[int, Any]) -> str:
             rigid = entries[step.entry].rel
             assert rigid is not None
             assert rigid.kind == RIGID
-            body.append(f"{name} = {step.rel.kind}({args})  # rigid({_names(rigid)}): a zero twist")
+            body.append(f"{name} = {step.rel.kind}({args})  # {_text(show(rigid))}: a zero twist")
         elif step.how == "coincide":
             assert step.op is not None
             source = variables[step.args[0]]
             point_slot = "point" if step.op[1] == "as_point_of" else "ref_point"
             comment = (
-                f"  # coincidence: the point of {step.extra[0]} coinciding with "
-                f"{step.rel.slot(point_slot)}, at this instant"
+                f"  # coincidence: the point of {_text(step.extra[0])} coinciding with "
+                f"{_text(step.rel.slot(point_slot))}, at this instant"
             )
-            body.append(f"{name} = {source}.{step.op[1]}({rules.quote(step.extra[0])}){comment}")
+            body.append(f"{name} = {source}.{step.op[1]}({_literal(step.extra[0])}){comment}")
         else:
             assert step.op is not None
             owner, method = step.op
