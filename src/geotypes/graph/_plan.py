@@ -456,9 +456,10 @@ class _NoPath(Exception):
 class Planner:
     """Plans of one structure; build a new one (cheap) whenever the structure changes."""
 
-    def __init__(self, index: Index) -> None:
+    def __init__(self, index: Index, coordinate: bool | None = None) -> None:
+        """``coordinate``: plan coordinate relations (default: as the index holds)."""
         self.index = index
-        self.coordinate = bool(index.coordinate)
+        self.coordinate = bool(index.coordinate) if coordinate is None else coordinate
         self._suffix = "Coord" if self.coordinate else ""
         self._orientations: dict[tuple[str, str], Frag | None] = {}
         self._positions: dict[tuple[str, str, str | None], Frag | None] = {}
@@ -1066,7 +1067,9 @@ def show(rel: Rel) -> str:
 
 
 def _frame_node(point: str, frame: str) -> str:
-    return f"{point}\0{frame}"
+    """The node of frame (point, orientation frame): the point's length first, so that
+    no two frames share a node whatever their names hold (NUL included)."""
+    return f"{len(point)}:{point}\0{frame}"
 
 
 def _plural(namespace: str) -> str:

@@ -447,9 +447,12 @@ class RelationGraph:
 
     # ------------------------------------------------------------ queries
 
-    def _plan_of(self, kind: str, names: tuple[str, ...]) -> Plan:
+    def _plan_of(self, kind: str, names: tuple[str, ...], numeric: bool = False) -> Plan:
+        """The plan of a query; ``numeric``: a query method's (coordinate) names, also
+        before the graph holds any coordinate relation (then it plans coordinate ones)."""
         operation = f"RelationGraph.{kind}"
-        relation = _plan.query_kind(kind, bool(self._index.coordinate))
+        coordinate = bool(self._index.coordinate) or (numeric and self._index.coordinate is None)
+        relation = _plan.query_kind(kind, coordinate)
         slots = rules.RELATIONS[relation].slots
         if len(names) != len(slots):
             pin = rules.RELATIONS[relation].pinned
@@ -459,6 +462,8 @@ class RelationGraph:
             )
         for slot, name in zip(slots, names, strict=True):
             _check_name(operation, slot, name)
+        if coordinate and self._index.coordinate is None:
+            return Planner(self._index, coordinate=True).plan(kind, names, operation)
         return self._plans().plan(kind, names, operation)
 
     def _query(self, kind: str, names: tuple[str, ...]) -> Any:
@@ -503,7 +508,7 @@ class RelationGraph:
                     ),
                     operation=f"RelationGraph.{kind}",
                 )
-            plan = self._plan_of(kind, names)
+            plan = self._plan_of(kind, names, numeric=True)
             run = _compile(plan)
             self._compiled[key] = run
             self._compiled[(kind, plan.query.names)] = run
