@@ -300,6 +300,11 @@ class _Call:
                 self.relation(relations, item, ref._replace(element=element, nth=nth))
 
 
+#: What ``typing.get_type_hints`` reads; a compiled operation (``_accel``) is not one
+#: and carries its generated method as ``__wrapped__``.
+_ANNOTATED = (types.FunctionType, types.MethodType, types.ModuleType, type)
+
+
 @dataclass(frozen=True)
 class _Plan:
     """What the annotations of one function say about names."""
@@ -323,8 +328,11 @@ class _Plan:
     @classmethod
     def of(cls, function: Callable[..., Any]) -> _Plan:
         label = label_of(function)
+        annotated: Any = function
+        while not isinstance(annotated, _ANNOTATED) and hasattr(annotated, "__wrapped__"):
+            annotated = annotated.__wrapped__  # a compiled operation: its Python method's
         try:
-            hints = typing.get_type_hints(function)
+            hints = typing.get_type_hints(annotated)
         except Exception as error:
             raise TypeError(
                 f"geotypes.checked: cannot resolve the annotations of {label}: {error}"
