@@ -5,11 +5,13 @@ Wheels: the extension is compiled into the build directory and shipped as
 it is compiled in place, beside ``_accel.c`` (git ignores it), where the ``.pth`` of
 the editable wheel finds it. A failed compile (no compiler, no Python headers, no
 numpy headers) warns and installs the pure-Python runtime, which is complete on its
-own; ``GEOTYPES_PURE_PYTHON=1`` at build time skips the compile.
+own; ``GEOTYPES_PURE_PYTHON=1`` (a boolean, read as ``geotypes._env`` reads it) at build time
+skips the compile.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import os
 import shlex
 import shutil
@@ -23,6 +25,17 @@ from typing import Any
 from hatchling.builders.hooks.plugin.interface import BuildHookInterface
 
 SOURCE = Path("src", "geotypes", "_accel.c")
+ENV = Path("src", "geotypes", "_env.py")
+
+
+def _env() -> Any:
+    """``geotypes._env`` (stdlib only), loaded from its file: the package is not installed yet."""
+    spec = importlib.util.spec_from_file_location("_geotypes_env", Path(__file__).parent / ENV)
+    if spec is None or spec.loader is None:
+        raise ImportError(f"geotypes: cannot load {ENV}")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
 
 
 def compile_accelerator(root: Path, out_dir: Path) -> Path:
@@ -58,8 +71,11 @@ class AcceleratorBuildHook(BuildHookInterface):  # type: ignore[type-arg]
             shutil.rmtree(self.temporary, ignore_errors=True)
 
     def initialize(self, version: str, build_data: dict[str, Any]) -> None:
-        if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
-            self.app.display_info("geotypes: GEOTYPES_PURE_PYTHON is set: no accelerator")
+        pure, problem = _env().flag("GEOTYPES_PURE_PYTHON")
+        if problem:
+            self.app.display_warning(f"geotypes: {problem}")
+        if pure:
+            self.app.display_info("geotypes: GEOTYPES_PURE_PYTHON is true: no accelerator")
             return
         if sys.platform == "win32":
             self.app.display_warning("geotypes: no accelerator on Windows: pure Python")

@@ -104,15 +104,19 @@ typedef struct {
     npy_intp out_dims[2];
 } OperationObject;
 
-/* 1 if two names are equal, 0 if not, -1 if they are not both exact str (ask Python). */
+/* 1 if two names are equal, 0 if not, -1 if they are not both exact str (ask Python).
+ * One equality rule on both paths: Python's (the generated method's ``!=``). For exact
+ * str it is identity or the same code points, decided here; a str subclass may define
+ * ``__eq__`` as it likes (even so that a name is not equal to itself), so its names go
+ * to the generated method, identical objects included. */
 static inline int
 same_name(PyObject *a, PyObject *b)
 {
-    if (a == b) {
-        return 1;
-    }
     if (!PyUnicode_CheckExact(a) || !PyUnicode_CheckExact(b)) {
         return -1;
+    }
+    if (a == b) {
+        return 1;
     }
     Py_ssize_t length = PyUnicode_GET_LENGTH(a);
     int kind = PyUnicode_KIND(a);
@@ -373,6 +377,21 @@ view_of(const OperationObject *op, PyObject *object)
     return view;
 }
 
+/* Release the operands' names and numbers the call holds (owned, see operation_vectorcall). */
+static inline void
+release(PyObject **held, int count)
+{
+    for (int i = 0; i < count; i++) {
+        Py_XDECREF(held[i]);
+    }
+}
+
+/* The happy path of one operation. Every object it reads from an operand (its names tuple,
+ * its numbers) is held by an owned reference from the moment it is read to the end of the
+ * call: an allocation can run the garbage collector, and a gc callback can run any Python
+ * code, even one that replaces an operand's names (object.__setattr__ bypasses the
+ * relations' immutability) and so frees what a borrowed pointer would still read. The
+ * result is then the one of the operands as they were when the call read them. */
 static PyObject *
 operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, PyObject *kwnames)
 {
@@ -380,6 +399,9 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
     Py_ssize_t nargs = PyVectorcall_NARGS(nargsf);
     PyObject *const *args_in = args;
     PyObject *names[MAX_OPERANDS];
+    PyObject *held[2 * MAX_OPERANDS]; /* owned: names[0..n), then the numbers arrays */
+    int holding = 0;
+    PyObject *result = NULL;
     double x[MAX_OPERANDS][16];
     double out[16];
     double scalar = 0.0;
@@ -421,6 +443,10 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
             goto fallback;
         }
     }
+    for (int i = 0; i < op->operands; i++) { /* nothing ran since they were read */
+        Py_INCREF(names[i]);
+        held[holding++] = names[i];
+    }
     /* The verdict and the result's names are a function of the operands' names tuples (immutable,
      * held by the memo so that their identity is not reused): the last ones are remembered. */
     int remembered = memo_enabled && op->memo_out != NULL;
@@ -434,10 +460,17 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
             goto fallback;
         }
     }
+    PyObject *subject_numbers = NULL; /* held: the view's base */
     if (op->kernel != K_NONE) {
         for (int i = 0; i < op->operands; i++) {
-            if (!load(SLOT(args_in[i], numbers_offset), op, i, op->view ? NULL : x[i])) {
+            PyObject *numbers = SLOT(args_in[i], numbers_offset);
+            if (!load(numbers, op, i, op->view ? NULL : x[i])) {
                 goto fallback;
+            }
+            Py_INCREF(numbers);
+            held[holding++] = numbers;
+            if (i == 0) {
+                subject_numbers = numbers;
             }
         }
         if (!op->view) {
@@ -447,7 +480,8 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
             if (!isfinite(scalar)) {
                 goto fallback; /* Python raises the overflow error */
             }
-            return PyFloat_FromDouble(scalar);
+            result = PyFloat_FromDouble(scalar);
+            goto done;
         }
     }
 
@@ -461,9 +495,9 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
         Py_INCREF(result_names);
     }
     else {
-        result_names = PyTuple_New(op->result_slots);
+        result_names = PyTuple_New(op->result_slots); /* may run the collector */
         if (result_names == NULL) {
-            return NULL;
+            goto done;
         }
         for (int k = 0; k < op->result_slots; k++) {
             PyObject *name = PyTuple_GET_ITEM(names[op->source[k][0]], op->source[k][1]);
@@ -480,42 +514,46 @@ operation_vectorcall(PyObject *callable, PyObject *const *args, size_t nargsf, P
         }
         Py_INCREF(result_names);
         op->memo_out = result_names;
-        for (int i = 0; i < op->operands; i++) {
+        for (int i = 0; i < op->operands; i++) { /* may run any code: nothing is borrowed */
             Py_XDECREF(old_in[i]);
         }
         Py_XDECREF(old_out);
     }
     PyObject *numbers = NULL;
     if (op->view) {
-        numbers = view_of(op, SLOT(args_in[0], numbers_offset));
+        numbers = view_of(op, subject_numbers);
         if (numbers == NULL) {
             Py_DECREF(result_names);
-            return NULL;
+            goto done;
         }
     }
     else if (op->out_ndim > 0) {
         numbers = PyArray_SimpleNew(op->out_ndim, (npy_intp *)op->out_dims, NPY_DOUBLE);
         if (numbers == NULL) {
             Py_DECREF(result_names);
-            return NULL;
+            goto done;
         }
         npy_intp count = op->out_dims[0] * (op->out_ndim == 2 ? op->out_dims[1] : 1);
         memcpy(PyArray_DATA((PyArrayObject *)numbers), out, (size_t)count * sizeof(double));
     }
     PyTypeObject *type = op->result_type;
-    PyObject *result = type->tp_alloc(type, 0);
+    result = type->tp_alloc(type, 0);
     if (result == NULL) {
         Py_DECREF(result_names);
         Py_XDECREF(numbers);
-        return NULL;
+        goto done;
     }
     SLOT(result, names_offset) = result_names;
     if (numbers != NULL) {
         SLOT(result, numbers_offset) = numbers;
     }
+
+done:
+    release(held, holding);
     return result;
 
 fallback:
+    release(held, holding);
     return PyObject_Vectorcall(op->fallback, args, nargsf, kwnames);
 }
 

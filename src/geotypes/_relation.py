@@ -30,16 +30,16 @@ from __future__ import annotations
 
 import math
 import numbers as _numbers
-import os
 import sys
 import types
+import warnings
 from collections.abc import Callable, Iterator, Mapping
 from typing import Any, ClassVar, Final, NoReturn
 
 import numpy as np
 from numpy.typing import DTypeLike, NDArray
 
-from geotypes import _hints, _kernels, _validate, rules
+from geotypes import _env, _hints, _kernels, _validate, rules
 from geotypes._errors import SemanticError
 
 __all__ = ["CoordRelation", "Relation", "install_operations"]
@@ -782,8 +782,12 @@ def install_operations(classes: Mapping[str, type[Relation]]) -> None:
 
 
 def _load_accelerator() -> types.ModuleType | None:
-    """The compiled engine, unless ``GEOTYPES_PURE_PYTHON`` is set or it was not built."""
-    if os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0"):
+    """The compiled engine, unless ``GEOTYPES_PURE_PYTHON`` is true (``_env.flag``) or
+    it was not built."""
+    pure, problem = _env.flag(_env.PURE_PYTHON)
+    if problem:
+        warnings.warn(problem, RuntimeWarning, stacklevel=2)
+    if pure:
         return None
     try:
         from geotypes import _accel  # compiled by hatch_build.py (typed by _accel.pyi)

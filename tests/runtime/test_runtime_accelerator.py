@@ -27,7 +27,7 @@ from hypothesis import strategies as st
 from runtime_support import ALL_OPERATIONS, World, broken_names, cls, op_id, valid_names
 
 import geotypes
-from geotypes import SemanticError, rules
+from geotypes import SemanticError, _env, rules
 
 #: Kernels whose compiled maths is the Python path's, operation for operation (no BLAS).
 EXACT = {
@@ -71,7 +71,7 @@ needs_accelerator = pytest.mark.skipif(
 
 def test_accelerated_unless_pure_python_or_not_built() -> None:
     built = importlib.util.find_spec("geotypes._accel") is not None
-    pure = os.environ.get("GEOTYPES_PURE_PYTHON", "") not in ("", "0")
+    pure = _env.flag(_env.PURE_PYTHON)[0]
     assert geotypes.accelerated is (built and not pure)
     assert bool(ACCELERATED) is geotypes.accelerated
 
