@@ -381,34 +381,25 @@ class Index:
 
     def add(self, entry: int, rel: Rel) -> None:
         self.entries[entry] = rel
-        family = _family(rel.kind)
+        family, pose, domains, known, fixes = _adding(rel.kind)
         self.by_kind.setdefault(family, []).append(entry)
-        if family == "Pose":
-            a = _frame_node(rel.slot("point"), rel.slot("orientation_frame"))
-            b = _frame_node(rel.slot("ref_point"), rel.slot("ref_orientation_frame"))
+        names = rel.names
+        if pose:
+            p, f, ref_p, ref_f = pose
+            a = _frame_node(names[p], names[f])
+            b = _frame_node(names[ref_p], names[ref_f])
             load = _load(entry, rel)
             self.poses.setdefault(a, []).append((b, load))
             self.poses.setdefault(b, []).append((a, _op((rel.kind, "inverse"), load)))
-        for domain, (families, slots) in _DOMAIN_EDGES.items():
-            if family not in families:
-                continue
-            ends = rel.names if rel.kind == RIGID else (rel.slot(slots[0]), rel.slot(slots[1]))
+        for domain, i, j in domains:
+            ends = names if rel.kind == RIGID else (names[i], names[j])
             table = self.incidence.setdefault(domain, {})
             for node in dict.fromkeys(ends):
                 table.setdefault(node, []).append(entry)
-        if rel.kind == RIGID:
-            self.known["body"].update(rel.names)
-            return
-        for slot, name in zip(rules.RELATIONS[rel.kind].slots, rel.names, strict=True):
-            self.known[_NAMESPACE[slot]].add(name)
-        for slot, body_slot, fixed in (
-            ("point", "body", self.points),
-            ("ref_point", "ref_body", self.points),
-            ("orientation_frame", "body", self.frames),
-            ("ref_orientation_frame", "ref_body", self.frames),
-        ):
-            if _attaches(rel.kind) and rel.get(slot) is not None:
-                fixed.setdefault(rel.slot(slot), (rel.slot(body_slot), entry))
+        for namespace, i in known:
+            self.known[namespace].add(names[i])
+        for i, j, point in fixes:
+            (self.points if point else self.frames).setdefault(names[i], (names[j], entry))
 
     def attach(self, entry: int, body: str, points: Iterable[str], frames: Iterable[str]) -> None:
         self.known["body"].add(body)
@@ -425,6 +416,56 @@ class Index:
         for family in families:
             ids += self.by_kind.get(family, [])
         yield from sorted(ids)
+
+
+_Adding = tuple[
+    str,
+    tuple[int, ...],
+    tuple[tuple[str, int, int], ...],
+    tuple[tuple[str, int], ...],
+    tuple[tuple[int, int, bool], ...],
+]
+_ADDING: dict[str, _Adding] = {}
+
+
+def _adding(kind: str) -> _Adding:
+    """What ``Index.add`` does for a kind, by slot index (computed once per kind): its
+    family, the slots of a pose's two frames, the domains it connects (with the slots
+    of their ends), the namespaces its names enter, and the (slot, body slot, is a
+    point) pairs it fixes to bodies."""
+    found = _ADDING.get(kind)
+    if found is not None:
+        return found
+    family = _family(kind)
+    if kind == RIGID:
+        found = (family, (), (("body", 0, 1),), (("body", 0), ("body", 1)), ())
+    else:
+        index = _SLOT_INDEX[kind]
+        pose: tuple[int, ...] = ()
+        if family == "Pose":
+            pose = tuple(
+                index[s]
+                for s in ("point", "orientation_frame", "ref_point", "ref_orientation_frame")
+            )
+        domains = tuple(
+            (domain, index[ends[0]], index[ends[1]])
+            for domain, (families, ends) in _DOMAIN_EDGES.items()
+            if family in families
+        )
+        known = tuple((_NAMESPACE[slot], i) for i, slot in enumerate(rules.RELATIONS[kind].slots))
+        fixes = tuple(
+            (index[slot], index[body_slot], slot.endswith("point"))
+            for slot, body_slot in (
+                ("point", "body"),
+                ("ref_point", "ref_body"),
+                ("orientation_frame", "body"),
+                ("ref_orientation_frame", "ref_body"),
+            )
+            if _attaches(kind) and slot in index
+        )
+        found = (family, pose, domains, known, fixes)
+    _ADDING[kind] = found
+    return found
 
 
 def _family(kind: str) -> str:
@@ -796,14 +837,9 @@ class Planner:
         source = _frame_node(rel.slot("point"), rel.slot("orientation_frame"))
         target = _frame_node(rel.slot("ref_point"), rel.slot("ref_orientation_frame"))
         candidates: list[Frag] = []
-        with contextlib.suppress(_NoPath):
-            candidates.append(
-                self._shortest(
-                    source,
-                    target,
-                    self._pose_edges,
-                )
-            )
+        if source in self.index.poses and target in self.index.poses:  # else no chain of poses
+            with contextlib.suppress(_NoPath):
+                candidates.append(self._shortest(source, target, self._pose_edges))
         # From the parts: only cheaper where positions or orientations are stored.
         if self.index.by_kind.get("Position") or self.index.by_kind.get("Orientation"):
             frame, ref_frame = rel.slot("orientation_frame"), rel.slot("ref_orientation_frame")

@@ -776,38 +776,53 @@ LONG_PLAN = 48
 
 
 def _interpret(plan: Plan) -> Callable[[dict[int, Any]], Any]:
-    """A long plan as a loop over its steps (same calls as ``_compile``'s function)."""
-    last_use = {arg: index for index, step in enumerate(plan.steps) for arg in step.args}
-    program: list[tuple[str, Any, str, tuple[int, ...], tuple[Any, ...], tuple[int, ...]]] = []
-    for index, step in enumerate(plan.steps):
-        free = tuple(a for a in dict.fromkeys(step.args) if last_use.get(a) == index)
-        if step.how == "load":
-            program.append(("load", step.entry, "", (), (), free))
-        elif step.how == "zero":
-            program.append(("const", _zero(step.rel), "", (), (), free))
-        else:
-            assert step.op is not None
-            owner, name = step.op
-            extra: tuple[Any, ...] = step.extra if step.how == "coincide" else ()
-            if rules.OPERATIONS[step.op].classmethod:
-                program.append(("class", _CLASSES[owner], name, step.args, extra, free))
-            else:
-                program.append(("call", None, name, step.args, extra, free))
+    """A long plan as a loop over its steps (same calls as ``_compile``'s function).
+
+    Loads are read at once (a plan's operands are its stored relations) and each step's
+    operands are freed after their last use, as ``_compile``'s ``del`` does."""
+    steps = plan.steps
+    last_use: dict[int, int] = {}
+    for index, step in enumerate(steps):
+        for arg in step.args:
+            last_use[arg] = index
+    loads: list[tuple[int, int]] = []  # (step, entry)
+    program: list[tuple[int, Any, str, tuple[int, ...], tuple[Any, ...], tuple[int, ...]]] = []
+    classmethods: dict[tuple[str, str], bool] = {}
+    for index, step in enumerate(steps):
+        args = step.args
+        free = tuple({a: None for a in args if last_use[a] == index})
+        how = step.how
+        if how == "load":
+            loads.append((index, step.entry))
+            continue
+        if how == "zero":
+            program.append((index, _zero(step.rel), "", (), (), free))
+            continue
+        op = step.op
+        assert op is not None
+        cls_method = classmethods.get(op)
+        if cls_method is None:
+            cls_method = classmethods[op] = rules.OPERATIONS[op].classmethod
+        extra: tuple[Any, ...] = step.extra if how == "coincide" else ()
+        owner = _CLASSES[op[0]] if cls_method else None
+        program.append((index, owner, op[1], args, extra, free))
+    size = len(steps)
+    zeros = {index for index, step in enumerate(steps) if step.how == "zero"}
 
     def run(s: dict[int, Any]) -> Any:
-        values: list[Any] = []
-        for how, thing, name, args, extra, free in program:
-            if how == "load":
-                value = s[thing]
-            elif how == "const":
+        values: list[Any] = [None] * size
+        for index, entry in loads:
+            values[index] = s[entry]
+        for index, thing, name, args, extra, free in program:
+            if index in zeros:
                 value = thing
-            elif how == "class":
-                value = getattr(thing, name)(*(values[a] for a in args))
+            elif thing is not None:
+                value = getattr(thing, name)(*[values[a] for a in args])
             else:
-                value = getattr(values[args[0]], name)(*(values[a] for a in args[1:]), *extra)
+                value = getattr(values[args[0]], name)(*[values[a] for a in args[1:]], *extra)
             for a in free:
                 values[a] = None
-            values.append(value)
+            values[index] = value
         return values[-1]
 
     return run
