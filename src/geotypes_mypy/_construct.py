@@ -66,12 +66,15 @@ from geotypes_mypy._arguments import by_parameter, has_splat
 from geotypes_mypy._codes import ERROR_CODES, NAME, UNCHECKED
 from geotypes_mypy._names import (
     from_error,
+    is_str_enum,
+    is_str_literal,
     known_to_differ,
     literal_of,
     names_of,
     unknown_name,
 )
 from geotypes_mypy._operations import PACKAGE
+from geotypes_mypy._typevars import is_name, names_differ
 
 #: The class fixes a name (``class AB(PositionCoord[Lit["a"], ...])``) and the call gives another.
 FIXED_BY_CLASS = "{cls}: the {slot} is fixed by the class to {want} (given {got})"
@@ -81,7 +84,11 @@ def _slot_type(typ: Type) -> Type | None:
     """The type a name argument gives its slot, or None if it is not a name."""
     proper = literal_of(typ)
     if isinstance(proper, LiteralType) and isinstance(proper.value, str):
-        return None if proper.is_enum_literal() else proper  # an enum that is not a str
+        if proper.is_enum_literal() and is_str_enum(proper.fallback.type):
+            return unknown_name()  # a str enum's member whose value mypy cannot tell
+        if proper.is_enum_literal() or not is_str_literal(proper):
+            return None  # an enum that is not a str, or a bytes literal
+        return proper
     if isinstance(proper, UnionType):
         if names_of(proper).known:
             return UnionType.make_union([literal_of(item) for item in proper.items])
@@ -159,7 +166,7 @@ def _check_pinned(
     given_names = names_of(args[slots.index(constraint.given[1])])
     expected_names = names_of(args[slots.index(constraint.expected[1])])
     context: Context = exprs.get(constraint.given[1], ctx.context)
-    if known_to_differ(given_names, expected_names):
+    if names_differ(given_names, expected_names):  # type variables are names too
         ctx.api.fail(
             format_violation(
                 None, relation.name, constraint, expected_names.shown(), given_names.shown()
@@ -167,7 +174,7 @@ def _check_pinned(
             context,
             code=ERROR_CODES[constraint.family],
         )
-    elif not (given_names.known and expected_names.known) and not (
+    elif not (is_name(given_names) and is_name(expected_names)) and not (
         from_error(given_names) or from_error(expected_names)
     ):
         unknown = given_names if not given_names.known else expected_names

@@ -24,7 +24,15 @@ from mypy.plugin import (
     Plugin,
     ReportConfigContext,
 )
-from mypy.types import CallableType, FunctionLike, Instance, Type, TypeType, get_proper_type
+from mypy.types import (
+    CallableType,
+    FunctionLike,
+    Instance,
+    Overloaded,
+    Type,
+    TypeType,
+    get_proper_type,
+)
 
 from geotypes.rules import OPERATIONS, RELATIONS, TABLE_HASH, Operation, Relation
 from geotypes_mypy import _config
@@ -35,8 +43,9 @@ from geotypes_mypy._construct import (
     loosen_constructor,
     loosen_constructor_method,
 )
+from geotypes_mypy._frames import FRAME, built_of, frame_constructed, loosen_frame, loosen_of
 from geotypes_mypy._functions import HookContext, UserFunctions
-from geotypes_mypy._graph import graph_query
+from geotypes_mypy._graph import graph_query, graph_query_signature
 from geotypes_mypy._operations import (
     ARRAY_OPERATORS,
     PACKAGE,
@@ -119,6 +128,12 @@ def _class_reference(relation: Relation, ctx: AttributeContext) -> Type:
     expression, and the call one signature (see ``_construct.loosen_constructor_method``)."""
     class_reference_any_expr(ctx.api, ctx.context)
     return loosen_constructor_method(relation, ctx)
+
+
+def _frames_reference(relation: str, ctx: AttributeContext) -> Type:
+    """``PoseCoord.of``: no ``Any`` expression, and the call one loose signature."""
+    class_reference_any_expr(ctx.api, ctx.context)
+    return loosen_of(relation, ctx)
 
 
 def _default_attribute(ctx: AttributeContext) -> Type:
@@ -209,6 +224,8 @@ class GeotypesPlugin(Plugin):
             if op is None:
                 return None
             return _guarded(functools.partial(self._of_call, op), _default_return, op.label)
+        if fullname == FRAME:
+            return _guarded(frame_constructed, _default_return, "Frame(...)")
         if fullname == PARTIAL:
             hook = partial_hook()
             return _guarded(hook, _default_return, "functools.partial") if hook else None
@@ -223,7 +240,15 @@ class GeotypesPlugin(Plugin):
     def _of_call(self, op: Operation, ctx: FunctionContext) -> Type:
         if is_super_call(ctx):
             return super_call(op, ctx)
-        return stored_operation(self._operation, ctx)
+        return stored_operation(self._operation, self._stored_constructor, ctx)
+
+    def _stored_constructor(self, fullname: str) -> Callable[[FunctionContext], Type] | None:
+        """The constructor check of a relation's class method read into a variable."""
+        class_fullname, _, method = fullname.rpartition(".")
+        if method not in CONSTRUCTOR_METHODS:
+            return None
+        relation = self._relation_of(class_fullname)
+        return _constructor(RELATIONS[relation]) if relation is not None else None
 
     def _is_variable(self, fullname: str) -> bool:
         """A local name, or a module's variable: a call of it may be a stored operation."""
@@ -271,6 +296,8 @@ class GeotypesPlugin(Plugin):
                 _default_function_signature,
                 op.label,
             )
+        if fullname == FRAME:
+            return _guarded(loosen_frame, _default_function_signature, "Frame(...)")
         relation = self._constructed_relation(fullname)
         if relation is None:  # a user's function or class: see ``_functions``
             return self.user_functions.signature_hook(fullname)
@@ -283,6 +310,9 @@ class GeotypesPlugin(Plugin):
     def get_method_signature_hook(
         self, fullname: str
     ) -> Callable[[MethodSigContext], CallableType] | None:
+        query = graph_query_signature(fullname)
+        if query is not None:  # RelationGraph.pose(frame, ref) and the other queries
+            return _guarded(query, _default_signature, fullname.rpartition(".")[2])
         op = self._operation(fullname)
         if op is None:
             return self.user_functions.signature_hook(fullname)
@@ -294,6 +324,10 @@ class GeotypesPlugin(Plugin):
         if op is None:
             class_fullname, _, method = fullname.rpartition(".")
             relation = self._relation_of(class_fullname)
+            if method == "of" and relation is not None:
+                return _guarded(
+                    functools.partial(_frames_reference, relation), _default_attribute, fullname
+                )
             if method in CONSTRUCTOR_METHODS and relation is not None:
                 return _guarded(
                     functools.partial(_class_reference, RELATIONS[relation]),
@@ -318,13 +352,53 @@ class GeotypesPlugin(Plugin):
         if op is not None:
             return _guarded(functools.partial(operation_result, op), _default_return, op.label)
         class_fullname, _, method = fullname.rpartition(".")
+        if method == "of":
+            relation = self._relation_of(class_fullname)
+            if relation is not None:
+                return _guarded(
+                    functools.partial(built_of, relation), _default_return, f"{relation}.of"
+                )
         if method in CONSTRUCTOR_METHODS:
             relation = self._relation_of(class_fullname)
             if relation is not None:
                 return _guarded(
                     _constructor(RELATIONS[relation]), _default_return, f"{relation}.{method}"
                 )
+        stored = self._class_attribute(fullname)
+        if stored is not None:  # class Ops: compose = PositionCoord.compose; Ops.compose(a, b)
+            return stored
         return self.user_functions.result_hook(fullname)
+
+    def _class_attribute(self, fullname: str) -> Callable[[MethodContext], Type] | None:
+        """The hook of a call of a user class's attribute that holds an operation."""
+        class_fullname, _, name = fullname.rpartition(".")
+        known = self._attributes.get(fullname)
+        if known is not None and not self.user_functions.revalidate:
+            return self._stored_method_hook if known else None
+        try:
+            node = self.lookup_fully_qualified(class_fullname) if class_fullname else None
+        except (KeyError, AssertionError):
+            node = None
+        info = node.node if node is not None else None
+        symbol = info.names.get(name) if isinstance(info, TypeInfo) else None
+        found = (
+            symbol is not None
+            and isinstance(symbol.node, Var)
+            and isinstance(get_proper_type(symbol.node.type), (CallableType, Overloaded))
+        )
+        self._attributes[fullname] = found
+        return self._stored_method_hook if found else None
+
+    def _class_attribute_call(self, ctx: MethodContext) -> Type:
+        """``Ops.compose(a, b)`` read from the class: the stored operation's check. Read
+        from an instance, Python binds the instance as the subject: mypy's error stands."""
+        receiver = get_proper_type(ctx.type)
+        if not (
+            isinstance(receiver, TypeType)
+            or (isinstance(receiver, FunctionLike) and receiver.is_type_obj())
+        ):
+            return ctx.default_return_type
+        return stored_operation(self._operation, self._stored_constructor, ctx)
 
     def _class_method_hook(
         self, method: str, relation: str
@@ -334,6 +408,8 @@ class GeotypesPlugin(Plugin):
         op = OPERATIONS.get((relation, method))
         if op is not None:
             check: Callable[[MethodContext], Type] = functools.partial(operation_result, op)
+        elif method == "of":
+            check = functools.partial(built_of, relation)
         elif method in CONSTRUCTOR_METHODS:
             check = _constructor(RELATIONS[relation])
         else:
@@ -355,17 +431,23 @@ class GeotypesPlugin(Plugin):
         self.user_functions = UserFunctions(self, options, _guarded)
         self._operations: dict[str, Operation | None] = {}
         self._variables: dict[str, bool] = {}
+        self._attributes: dict[str, bool] = {}  # a user class's attribute holds a callable
         self._stored_hook = _guarded(
-            functools.partial(stored_operation, self._operation),
+            functools.partial(stored_operation, self._operation, self._stored_constructor),
             _default_return,
             "a stored operation",
+        )
+        self._stored_method_hook = _guarded(
+            self._class_attribute_call,
+            _default_return,
+            "an operation stored as a class attribute",
         )
 
     def get_customize_class_mro_hook(
         self, fullname: str
     ) -> Callable[[ClassDefContext], None] | None:
         """The relation classes' names are covariant for mypy (see ``_variance``)."""
-        if fullname not in _RELATION_FULLNAMES:
+        if fullname not in _RELATION_FULLNAMES and fullname != FRAME:
             return None
         return covariant_names
 
