@@ -23,7 +23,7 @@ import heapq
 import re
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from geotypes import rules
 from geotypes.graph._errors import (
@@ -209,6 +209,35 @@ def _compiled(key: tuple[str, str]) -> _Compiled:
     return found
 
 
+_COMPOSERS: dict[
+    tuple[str, str], Callable[[tuple[str, ...], tuple[str, ...]], tuple[str, ...] | None]
+] = {}
+
+
+def _composer(
+    key: tuple[str, str],
+) -> Callable[[tuple[str, ...], tuple[str, ...]], tuple[str, ...] | None]:
+    """``apply`` of a two-operand operation on names as one compiled function: the
+    result names, or None when a constraint breaks (generated from the table's index
+    pairs, no names in it)."""
+    found = _COMPOSERS.get(key)
+    if found is None:
+        _, constraints, _, result = _compiled(key)
+        operand = ("x", "y")
+        tests = " or ".join(
+            f"{operand[a]}[{i}] != {operand[b]}[{j}]" for (a, i), (b, j) in constraints
+        )
+        items = ", ".join(f"{operand[a]}[{i}]" for a, i in result)
+        source = "def compose(x, y):\n"
+        if tests:
+            source += f"    if {tests}:\n        return None\n"
+        source += f"    return ({items},)\n"
+        namespace: dict[str, Any] = {}
+        exec(compile(source, f"<geotypes plan {key[0]}.{key[1]}>", "exec"), namespace)
+        found = _COMPOSERS[key] = namespace["compose"]
+    return found
+
+
 def _op(key: tuple[str, str], *args: Frag) -> Frag:
     rel = apply(key, [a.rel for a in args])
     newest = max(a.newest for a in args)
@@ -248,17 +277,17 @@ def _chain(path: Sequence[Frag]) -> Frag:
     if len(path) == 1:
         return path[0]
     key = (path[0].rel.kind, "compose")
-    kinds, constraints, result_kind, result = _compiled(key)
+    kinds, _, result_kind, _ = _compiled(key)
+    compose = _composer(key)
     partial = []
     rel = path[0].rel
-    for frag in path[1:]:  # apply(key, (rel, frag.rel)), inlined: chains may be long
-        operands = (rel.names, frag.rel.names)
+    for frag in path[1:]:  # apply(key, (rel, frag.rel)), compiled: chains may be long
         if rel.kind != kinds[0] or frag.rel.kind != kinds[1]:
             raise AssertionError(f"plan: {key} given a {rel.kind} and a {frag.rel.kind}")
-        for (a, i), (b, j) in constraints:
-            if operands[a][i] != operands[b][j]:
-                raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
-        rel = Rel(result_kind, tuple([operands[a][i] for a, i in result]))
+        names = compose(rel.names, frag.rel.names)
+        if names is None:
+            raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
+        rel = Rel(result_kind, names)
         partial.append(rel)
     chain = Frag(
         rel,
@@ -313,25 +342,25 @@ class Plan:
 def _emit(frag: Frag, query: Rel) -> Plan:
     """The steps of a derivation in dependency order (iterative: chains may be long)."""
     steps: list[Step] = []
-    done: dict[int, int] = {}
+    done: dict[Frag, int] = {}  # by identity (Frag has no __eq__)
     loaded: dict[int, int] = {}
     same: dict[tuple[object, ...], int] = {}
     stack: list[tuple[Frag, bool]] = [(frag, False)]
     while stack:
         f, ready = stack.pop()
-        if id(f) in done:
+        if f in done:
             continue
         if f.how == "load":
             if f.entry not in loaded:
                 steps.append(Step("load", f.rel, None, (), f.entry))
                 loaded[f.entry] = len(steps) - 1
-            done[id(f)] = loaded[f.entry]
+            done[f] = loaded[f.entry]
             continue
         if not ready:
             stack.append((f, True))
             stack.extend((a, False) for a in reversed(f.args))
             continue
-        args = tuple(done[id(a)] for a in f.args)
+        args = tuple(done[a] for a in f.args)
         if f.how == "chain":
             previous = args[0]
             for rel, arg in zip(f.partial, args[1:], strict=True):
@@ -340,14 +369,14 @@ def _emit(frag: Frag, query: Rel) -> Plan:
                     steps.append(Step("op", rel, f.op, (previous, arg)))
                     same[key] = len(steps) - 1
                 previous = same[key]
-            done[id(f)] = previous
+            done[f] = previous
             continue
         key = (f.how, f.op, args, f.entry, f.extra)
         if key in same:  # the same operation on the same operands: computed once
-            done[id(f)] = same[key]
+            done[f] = same[key]
             continue
         steps.append(Step(f.how, f.rel, f.op, args, f.entry, f.extra))
-        done[id(f)] = same[key] = len(steps) - 1
+        done[f] = same[key] = len(steps) - 1
         if f.how == "load":
             loaded[f.entry] = len(steps) - 1
     if steps[-1].rel != query:
