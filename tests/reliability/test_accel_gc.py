@@ -86,7 +86,8 @@ STRESS = textwrap.dedent(
 
 @pytest.mark.parametrize("operation", ["compose", "orientation", "keywords"])
 def test_a_gc_callback_that_swaps_names_mid_call(operation: str) -> None:
-    env = {**os.environ, "PYTHONMALLOC": "debug"}  # freed memory is overwritten at once
+    # freed memory is overwritten at once (the sanitizer job's PYTHONMALLOC=malloc wins)
+    env = {"PYTHONMALLOC": "debug", **os.environ}
     done = subprocess.run(
         [sys.executable, "-c", STRESS, operation],
         env=env,
