@@ -45,7 +45,13 @@ def test_public_surface() -> None:
     anys = {f"Any{name}" for name in relations}  # AnyPositionCoord and the like
     assert relations | anys <= set(geotypes.__all__)
     assert set(geotypes.__all__) - relations - anys == {
+        "Difference",
+        "Frame",
         "GraphWarning",
+        "Readiness",
+        "Stamped",
+        "TemporalRelationGraph",
+        "TimeError",
         "Lit",
         "RelationGraph",
         "ROTATION_TOLERANCE",
@@ -76,7 +82,8 @@ def test_every_operation_is_installed_with_its_params() -> None:
         assert method.__qualname__ == op.label
     for name in rules.RELATIONS:
         table = {op.name for op in rules.operations_of(name)}
-        public = {n for n in vars(cls(name)) if not n.startswith("_")}
+        public = {n for n in vars(cls(name)) if not n.startswith("_")} - {"of"}  # by frames
+        assert callable(cls(name).of), name
         slots = set(rules.RELATIONS[name].slots)
         representations = set()
         if name in ("OrientationCoord", "PoseCoord"):
