@@ -23,7 +23,7 @@ import heapq
 import re
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 from geotypes import rules
 from geotypes.graph._errors import (
@@ -209,6 +209,35 @@ def _compiled(key: tuple[str, str]) -> _Compiled:
     return found
 
 
+_COMPOSERS: dict[
+    tuple[str, str], Callable[[tuple[str, ...], tuple[str, ...]], tuple[str, ...] | None]
+] = {}
+
+
+def _composer(
+    key: tuple[str, str],
+) -> Callable[[tuple[str, ...], tuple[str, ...]], tuple[str, ...] | None]:
+    """``apply`` of a two-operand operation on names as one compiled function: the
+    result names, or None when a constraint breaks (generated from the table's index
+    pairs, no names in it)."""
+    found = _COMPOSERS.get(key)
+    if found is None:
+        _, constraints, _, result = _compiled(key)
+        operand = ("x", "y")
+        tests = " or ".join(
+            f"{operand[a]}[{i}] != {operand[b]}[{j}]" for (a, i), (b, j) in constraints
+        )
+        items = ", ".join(f"{operand[a]}[{i}]" for a, i in result)
+        source = "def compose(x, y):\n"
+        if tests:
+            source += f"    if {tests}:\n        return None\n"
+        source += f"    return ({items},)\n"
+        namespace: dict[str, Any] = {}
+        exec(compile(source, f"<geotypes plan {key[0]}.{key[1]}>", "exec"), namespace)
+        found = _COMPOSERS[key] = namespace["compose"]
+    return found
+
+
 def _op(key: tuple[str, str], *args: Frag) -> Frag:
     rel = apply(key, [a.rel for a in args])
     newest = max(a.newest for a in args)
@@ -248,17 +277,17 @@ def _chain(path: Sequence[Frag]) -> Frag:
     if len(path) == 1:
         return path[0]
     key = (path[0].rel.kind, "compose")
-    kinds, constraints, result_kind, result = _compiled(key)
+    kinds, _, result_kind, _ = _compiled(key)
+    compose = _composer(key)
     partial = []
     rel = path[0].rel
-    for frag in path[1:]:  # apply(key, (rel, frag.rel)), inlined: chains may be long
-        operands = (rel.names, frag.rel.names)
+    for frag in path[1:]:  # apply(key, (rel, frag.rel)), compiled: chains may be long
         if rel.kind != kinds[0] or frag.rel.kind != kinds[1]:
             raise AssertionError(f"plan: {key} given a {rel.kind} and a {frag.rel.kind}")
-        for (a, i), (b, j) in constraints:
-            if operands[a][i] != operands[b][j]:
-                raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
-        rel = Rel(result_kind, tuple([operands[a][i] for a, i in result]))
+        names = compose(rel.names, frag.rel.names)
+        if names is None:
+            raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
+        rel = Rel(result_kind, names)
         partial.append(rel)
     chain = Frag(
         rel,
@@ -313,25 +342,25 @@ class Plan:
 def _emit(frag: Frag, query: Rel) -> Plan:
     """The steps of a derivation in dependency order (iterative: chains may be long)."""
     steps: list[Step] = []
-    done: dict[int, int] = {}
+    done: dict[Frag, int] = {}  # by identity (Frag has no __eq__)
     loaded: dict[int, int] = {}
     same: dict[tuple[object, ...], int] = {}
     stack: list[tuple[Frag, bool]] = [(frag, False)]
     while stack:
         f, ready = stack.pop()
-        if id(f) in done:
+        if f in done:
             continue
         if f.how == "load":
             if f.entry not in loaded:
                 steps.append(Step("load", f.rel, None, (), f.entry))
                 loaded[f.entry] = len(steps) - 1
-            done[id(f)] = loaded[f.entry]
+            done[f] = loaded[f.entry]
             continue
         if not ready:
             stack.append((f, True))
             stack.extend((a, False) for a in reversed(f.args))
             continue
-        args = tuple(done[id(a)] for a in f.args)
+        args = tuple(done[a] for a in f.args)
         if f.how == "chain":
             previous = args[0]
             for rel, arg in zip(f.partial, args[1:], strict=True):
@@ -340,14 +369,14 @@ def _emit(frag: Frag, query: Rel) -> Plan:
                     steps.append(Step("op", rel, f.op, (previous, arg)))
                     same[key] = len(steps) - 1
                 previous = same[key]
-            done[id(f)] = previous
+            done[f] = previous
             continue
         key = (f.how, f.op, args, f.entry, f.extra)
         if key in same:  # the same operation on the same operands: computed once
-            done[id(f)] = same[key]
+            done[f] = same[key]
             continue
         steps.append(Step(f.how, f.rel, f.op, args, f.entry, f.extra))
-        done[id(f)] = same[key] = len(steps) - 1
+        done[f] = same[key] = len(steps) - 1
         if f.how == "load":
             loaded[f.entry] = len(steps) - 1
     if steps[-1].rel != query:
@@ -381,34 +410,25 @@ class Index:
 
     def add(self, entry: int, rel: Rel) -> None:
         self.entries[entry] = rel
-        family = _family(rel.kind)
+        family, pose, domains, known, fixes = _adding(rel.kind)
         self.by_kind.setdefault(family, []).append(entry)
-        if family == "Pose":
-            a = _frame_node(rel.slot("point"), rel.slot("orientation_frame"))
-            b = _frame_node(rel.slot("ref_point"), rel.slot("ref_orientation_frame"))
+        names = rel.names
+        if pose:
+            p, f, ref_p, ref_f = pose
+            a = _frame_node(names[p], names[f])
+            b = _frame_node(names[ref_p], names[ref_f])
             load = _load(entry, rel)
             self.poses.setdefault(a, []).append((b, load))
             self.poses.setdefault(b, []).append((a, _op((rel.kind, "inverse"), load)))
-        for domain, (families, slots) in _DOMAIN_EDGES.items():
-            if family not in families:
-                continue
-            ends = rel.names if rel.kind == RIGID else (rel.slot(slots[0]), rel.slot(slots[1]))
+        for domain, i, j in domains:
+            ends = names if rel.kind == RIGID else (names[i], names[j])
             table = self.incidence.setdefault(domain, {})
             for node in dict.fromkeys(ends):
                 table.setdefault(node, []).append(entry)
-        if rel.kind == RIGID:
-            self.known["body"].update(rel.names)
-            return
-        for slot, name in zip(rules.RELATIONS[rel.kind].slots, rel.names, strict=True):
-            self.known[_NAMESPACE[slot]].add(name)
-        for slot, body_slot, fixed in (
-            ("point", "body", self.points),
-            ("ref_point", "ref_body", self.points),
-            ("orientation_frame", "body", self.frames),
-            ("ref_orientation_frame", "ref_body", self.frames),
-        ):
-            if _attaches(rel.kind) and rel.get(slot) is not None:
-                fixed.setdefault(rel.slot(slot), (rel.slot(body_slot), entry))
+        for namespace, i in known:
+            self.known[namespace].add(names[i])
+        for i, j, point in fixes:
+            (self.points if point else self.frames).setdefault(names[i], (names[j], entry))
 
     def attach(self, entry: int, body: str, points: Iterable[str], frames: Iterable[str]) -> None:
         self.known["body"].add(body)
@@ -425,6 +445,56 @@ class Index:
         for family in families:
             ids += self.by_kind.get(family, [])
         yield from sorted(ids)
+
+
+_Adding = tuple[
+    str,
+    tuple[int, ...],
+    tuple[tuple[str, int, int], ...],
+    tuple[tuple[str, int], ...],
+    tuple[tuple[int, int, bool], ...],
+]
+_ADDING: dict[str, _Adding] = {}
+
+
+def _adding(kind: str) -> _Adding:
+    """What ``Index.add`` does for a kind, by slot index (computed once per kind): its
+    family, the slots of a pose's two frames, the domains it connects (with the slots
+    of their ends), the namespaces its names enter, and the (slot, body slot, is a
+    point) pairs it fixes to bodies."""
+    found = _ADDING.get(kind)
+    if found is not None:
+        return found
+    family = _family(kind)
+    if kind == RIGID:
+        found = (family, (), (("body", 0, 1),), (("body", 0), ("body", 1)), ())
+    else:
+        index = _SLOT_INDEX[kind]
+        pose: tuple[int, ...] = ()
+        if family == "Pose":
+            pose = tuple(
+                index[s]
+                for s in ("point", "orientation_frame", "ref_point", "ref_orientation_frame")
+            )
+        domains = tuple(
+            (domain, index[ends[0]], index[ends[1]])
+            for domain, (families, ends) in _DOMAIN_EDGES.items()
+            if family in families
+        )
+        known = tuple((_NAMESPACE[slot], i) for i, slot in enumerate(rules.RELATIONS[kind].slots))
+        fixes = tuple(
+            (index[slot], index[body_slot], slot.endswith("point"))
+            for slot, body_slot in (
+                ("point", "body"),
+                ("ref_point", "ref_body"),
+                ("orientation_frame", "body"),
+                ("ref_orientation_frame", "ref_body"),
+            )
+            if _attaches(kind) and slot in index
+        )
+        found = (family, pose, domains, known, fixes)
+    _ADDING[kind] = found
+    return found
 
 
 def _family(kind: str) -> str:
@@ -456,9 +526,10 @@ class _NoPath(Exception):
 class Planner:
     """Plans of one structure; build a new one (cheap) whenever the structure changes."""
 
-    def __init__(self, index: Index) -> None:
+    def __init__(self, index: Index, coordinate: bool | None = None) -> None:
+        """``coordinate``: plan coordinate relations (default: as the index holds)."""
         self.index = index
-        self.coordinate = bool(index.coordinate)
+        self.coordinate = bool(index.coordinate) if coordinate is None else coordinate
         self._suffix = "Coord" if self.coordinate else ""
         self._orientations: dict[tuple[str, str], Frag | None] = {}
         self._positions: dict[tuple[str, str, str | None], Frag | None] = {}
@@ -795,14 +866,9 @@ class Planner:
         source = _frame_node(rel.slot("point"), rel.slot("orientation_frame"))
         target = _frame_node(rel.slot("ref_point"), rel.slot("ref_orientation_frame"))
         candidates: list[Frag] = []
-        with contextlib.suppress(_NoPath):
-            candidates.append(
-                self._shortest(
-                    source,
-                    target,
-                    self._pose_edges,
-                )
-            )
+        if source in self.index.poses and target in self.index.poses:  # else no chain of poses
+            with contextlib.suppress(_NoPath):
+                candidates.append(self._shortest(source, target, self._pose_edges))
         # From the parts: only cheaper where positions or orientations are stored.
         if self.index.by_kind.get("Position") or self.index.by_kind.get("Orientation"):
             frame, ref_frame = rel.slot("orientation_frame"), rel.slot("ref_orientation_frame")
@@ -1066,7 +1132,9 @@ def show(rel: Rel) -> str:
 
 
 def _frame_node(point: str, frame: str) -> str:
-    return f"{point}\0{frame}"
+    """The node of frame (point, orientation frame): the point's length first, so that
+    no two frames share a node whatever their names hold (NUL included)."""
+    return f"{len(point)}:{point}\0{frame}"
 
 
 def _plural(namespace: str) -> str:
