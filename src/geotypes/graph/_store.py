@@ -7,6 +7,11 @@ call per step whatever the batch size. Plans are compiled to Python once per
 query and reused until the structure changes (``add``, ``remove``, ``rigid``,
 ``attach``); ``update`` changes numbers only and keeps them.
 
+Threads: every change runs under the graph's ``_guard`` (``@writes``), structure
+readers under its lock (``@reads``), and a query with a cached plan takes no
+lock: ``_guard.read`` keeps its result only if no change ran meanwhile
+(``_guard.py`` says how, for any store built on this one).
+
 Contract: ``shared/design/graph.md`` (``docs/graph.md``).
 """
 
@@ -39,6 +44,7 @@ from geotypes.graph._errors import (
     GraphUnknownError,
     GraphWarning,
 )
+from geotypes.graph._guard import Guard, reads, writes
 from geotypes.graph._plan import RIGID, Index, Plan, Planner, Rel, describe
 
 __all__ = ["Diagnostic", "GraphWarning", "RelationGraph"]
@@ -124,12 +130,13 @@ class RelationGraph:
         self._index = Index()
         self._planner: Planner | None = None
         self._compiled: dict[tuple[str, tuple[str, ...]], Callable[[dict[int, Any]], Any]] = {}
+        self._guard = Guard()
 
     # ------------------------------------------------------------ structure
 
     def _changed(self) -> None:
         self._planner = None
-        self._compiled.clear()
+        self._compiled = {}
 
     def _plans(self) -> Planner:
         if self._planner is None:
@@ -176,6 +183,7 @@ class RelationGraph:
 
     # ------------------------------------------------------------- adding
 
+    @writes
     def attach(
         self,
         body: str,
@@ -233,6 +241,7 @@ class RelationGraph:
             given=body,
         )
 
+    @writes
     def add(self, relation: Relation, static: bool = False, source: str | None = None) -> None:
         """Store ``relation`` (any of the 18 classes); refused, the graph is unchanged."""
         operation = "RelationGraph.add"
@@ -269,6 +278,7 @@ class RelationGraph:
         entry.cycle = cycle
         self._commit(entry)
 
+    @writes
     def rigid(self, body: str, ref_body: str) -> None:
         """Declare ``body`` fixed to ``ref_body``: a zero twist, shown in drawings and explain."""
         operation = "RelationGraph.rigid"
@@ -378,9 +388,10 @@ class RelationGraph:
             raise GraphCycleError(
                 message, operation=operation, query=(rel.kind, *rel.names), residual=residual
             )
-        warnings.warn(GraphWarning(message, relation=_show(rel), residual=residual), stacklevel=4)
+        warnings.warn(GraphWarning(message, relation=_show(rel), residual=residual), stacklevel=5)
         return True
 
+    @writes
     def update(self, relation: Relation) -> None:
         """New numbers for a stored dynamic relation with exactly the same names."""
         operation = "RelationGraph.update"
@@ -408,6 +419,7 @@ class RelationGraph:
             query=(rel.kind, *rel.names),
         )
 
+    @writes
     def remove(self, relation: Relation) -> None:
         """Remove the stored relation with the semantics of ``relation``."""
         operation = "RelationGraph.remove"
@@ -435,9 +447,12 @@ class RelationGraph:
 
     # ------------------------------------------------------------ queries
 
-    def _plan_of(self, kind: str, names: tuple[str, ...]) -> Plan:
+    def _plan_of(self, kind: str, names: tuple[str, ...], numeric: bool = False) -> Plan:
+        """The plan of a query; ``numeric``: a query method's (coordinate) names, also
+        before the graph holds any coordinate relation (then it plans coordinate ones)."""
         operation = f"RelationGraph.{kind}"
-        relation = _plan.query_kind(kind, bool(self._index.coordinate))
+        coordinate = bool(self._index.coordinate) or (numeric and self._index.coordinate is None)
+        relation = _plan.query_kind(kind, coordinate)
         slots = rules.RELATIONS[relation].slots
         if len(names) != len(slots):
             pin = rules.RELATIONS[relation].pinned
@@ -445,9 +460,36 @@ class RelationGraph:
             raise TypeError(rules.format_graph_count_error(operation, asked, len(names)))
         for slot, name in zip(slots, names, strict=True):
             _check_name(operation, slot, name)
+        if coordinate and self._index.coordinate is None:
+            return Planner(self._index, coordinate=True).plan(kind, names, operation)
         return self._plans().plan(kind, names, operation)
 
     def _query(self, kind: str, names: tuple[str, ...]) -> Any:
+        # Guard.read inlined (the hot path): a cached plan runs without the lock and its
+        # result counts if no change ran meanwhile; otherwise the query runs locked.
+        guard = self._guard
+        version = guard.version
+        if not version & 1:
+            try:
+                run = self._compiled.get((kind, names))
+            except TypeError:  # an unhashable name
+                run = None
+            if run is not None:
+                try:
+                    result = run(self._objects)
+                except ValueError as error:
+                    if guard.version == version:
+                        raise self._shape_error(kind, run.plan) from error  # type: ignore[attr-defined]
+                except Exception:
+                    if guard.version == version:
+                        raise
+                else:
+                    if guard.version == version:
+                        return result
+        with guard.lock:
+            return self._query_locked(kind, names)
+
+    def _query_locked(self, kind: str, names: tuple[str, ...]) -> Any:
         key = (kind, names)
         try:
             run = self._compiled.get(key)
@@ -464,7 +506,7 @@ class RelationGraph:
                     ),
                     operation=f"RelationGraph.{kind}",
                 )
-            plan = self._plan_of(kind, names)
+            plan = self._plan_of(kind, names, numeric=True)
             run = _compile(plan)
             self._compiled[key] = run
             self._compiled[(kind, plan.query.names)] = run
@@ -498,6 +540,7 @@ class RelationGraph:
             relations=tuple(cited),
         )
 
+    @reads
     def plan(self, kind: str, *names: str, **named: str) -> Plan:
         """The derivation of a query (names-only steps); see ``explain`` for code."""
         coordinate = bool(self._index.coordinate)
@@ -515,6 +558,7 @@ class RelationGraph:
             return False
         return True
 
+    @reads
     def explain(self, kind: str, *names: str, **named: str) -> str:
         """The derivation of a query as geotypes code that type-checks and runs."""
         from geotypes.graph._explain import explain_code
@@ -522,6 +566,7 @@ class RelationGraph:
         plan = self.plan(kind, *names, **named)
         return explain_code(plan, kind, self._entries)
 
+    @reads
     def check(self) -> list[Diagnostic]:
         """Every diagnostic of the graph: each cycle (a relation that closed one when it
         was added and that the others still derive), with its residual now."""
@@ -543,6 +588,7 @@ class RelationGraph:
 
     # ------------------------------------------------------------ drawing
 
+    @reads
     def describe(self) -> str:
         """The graph as text: bodies with their points and frames, then every relation."""
         return draw_text(self._drawing())
@@ -575,6 +621,7 @@ class RelationGraph:
 
         return plot(self, root, ax, scale=scale)
 
+    @reads
     def _drawing(
         self, highlight: Sequence[str] | None = None, refused: Iterable[Relation] = ()
     ) -> Any:
@@ -592,6 +639,7 @@ class RelationGraph:
 
     # ------------------------------------------------------------ records
 
+    @reads
     def to_dict(self) -> dict[str, Any]:
         """The graph as JSON-able data (``from_dict`` reads it back, re-validating)."""
         items: list[dict[str, Any]] = []
@@ -667,6 +715,7 @@ class RelationGraph:
         """``to_dict`` as JSON text."""
         return json.dumps(self.to_dict())
 
+    @reads
     def __len__(self) -> int:
         """The number of stored relations and rigid declarations."""
         return sum(1 for e in self._entries.values() if e.what != "attach")
@@ -736,38 +785,53 @@ LONG_PLAN = 48
 
 
 def _interpret(plan: Plan) -> Callable[[dict[int, Any]], Any]:
-    """A long plan as a loop over its steps (same calls as ``_compile``'s function)."""
-    last_use = {arg: index for index, step in enumerate(plan.steps) for arg in step.args}
-    program: list[tuple[str, Any, str, tuple[int, ...], tuple[Any, ...], tuple[int, ...]]] = []
-    for index, step in enumerate(plan.steps):
-        free = tuple(a for a in dict.fromkeys(step.args) if last_use.get(a) == index)
-        if step.how == "load":
-            program.append(("load", step.entry, "", (), (), free))
-        elif step.how == "zero":
-            program.append(("const", _zero(step.rel), "", (), (), free))
-        else:
-            assert step.op is not None
-            owner, name = step.op
-            extra: tuple[Any, ...] = step.extra if step.how == "coincide" else ()
-            if rules.OPERATIONS[step.op].classmethod:
-                program.append(("class", _CLASSES[owner], name, step.args, extra, free))
-            else:
-                program.append(("call", None, name, step.args, extra, free))
+    """A long plan as a loop over its steps (same calls as ``_compile``'s function).
+
+    Loads are read at once (a plan's operands are its stored relations) and each step's
+    operands are freed after their last use, as ``_compile``'s ``del`` does."""
+    steps = plan.steps
+    last_use: dict[int, int] = {}
+    for index, step in enumerate(steps):
+        for arg in step.args:
+            last_use[arg] = index
+    loads: list[tuple[int, int]] = []  # (step, entry)
+    program: list[tuple[int, Any, str, tuple[int, ...], tuple[Any, ...], tuple[int, ...]]] = []
+    classmethods: dict[tuple[str, str], bool] = {}
+    for index, step in enumerate(steps):
+        args = step.args
+        free = tuple({a: None for a in args if last_use[a] == index})
+        how = step.how
+        if how == "load":
+            loads.append((index, step.entry))
+            continue
+        if how == "zero":
+            program.append((index, _zero(step.rel), "", (), (), free))
+            continue
+        op = step.op
+        assert op is not None
+        cls_method = classmethods.get(op)
+        if cls_method is None:
+            cls_method = classmethods[op] = rules.OPERATIONS[op].classmethod
+        extra: tuple[Any, ...] = step.extra if how == "coincide" else ()
+        owner = _CLASSES[op[0]] if cls_method else None
+        program.append((index, owner, op[1], args, extra, free))
+    size = len(steps)
+    zeros = {index for index, step in enumerate(steps) if step.how == "zero"}
 
     def run(s: dict[int, Any]) -> Any:
-        values: list[Any] = []
-        for how, thing, name, args, extra, free in program:
-            if how == "load":
-                value = s[thing]
-            elif how == "const":
+        values: list[Any] = [None] * size
+        for index, entry in loads:
+            values[index] = s[entry]
+        for index, thing, name, args, extra, free in program:
+            if index in zeros:
                 value = thing
-            elif how == "class":
-                value = getattr(thing, name)(*(values[a] for a in args))
+            elif thing is not None:
+                value = getattr(thing, name)(*[values[a] for a in args])
             else:
-                value = getattr(values[args[0]], name)(*(values[a] for a in args[1:]), *extra)
+                value = getattr(values[args[0]], name)(*[values[a] for a in args[1:]], *extra)
             for a in free:
                 values[a] = None
-            values.append(value)
+            values[index] = value
         return values[-1]
 
     return run
