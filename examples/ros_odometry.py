@@ -55,7 +55,7 @@ BASE: Frame[BaseFrame, BaseFrame] = Frame(BaseFrame(parameter("base_frame_id", "
 LASER: Frame[LaserFrame, LaserFrame] = Frame(LaserFrame(parameter("laser_frame_id", "laser")))
 
 
-def planar(heading: float, x: float, y: float) -> np.ndarray:
+def planar(heading: float, x: float, y: float) -> np.typing.NDArray[np.float64]:
     """The 4x4 transform of a planar pose: turned by ``heading`` about z, at (x, y, 0)."""
     c, s = np.cos(heading), np.sin(heading)
     return np.array([[c, -s, 0.0, x], [s, c, 0.0, y], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])

@@ -27,7 +27,7 @@ OBJECT = Frame("object")
 
 
 
-def transform(axis: list[float], angle: float, translation: list[float]) -> np.ndarray:
+def transform(axis: list[float], angle: float, translation: list[float]) -> np.typing.NDArray[np.float64]:
     """The 4x4 transform turning by ``angle`` about unit ``axis`` (Rodrigues), then moving."""
     k = np.asarray(axis) / np.linalg.norm(axis)
     skew = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
