@@ -21,17 +21,26 @@ _EYE4: Array = np.eye(4)
 _EYE3.flags.writeable = _EYE4.flags.writeable = False
 
 
-def _hat(axis: Array) -> Array:
-    x, y, z = axis
-    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
-
-
-def origin_matrix(joint: Joint) -> Array:
-    """The joint frame w.r.t. the parent link: [Rz(y) Ry(p) Rx(r)  xyz; 0 1]."""
-    t = np.eye(4)
-    t[:3, :3] = _conventions.matrix_from_rpy(np.array(joint.rpy))
-    t[:3, 3] = joint.xyz
-    return t
+def _fold(
+    joint: Joint,
+    parsed: Parsed,
+    index: Mapping[str, int],
+    source: dict[str, tuple[int, float, float]],
+) -> None:
+    """``source`` of ``joint`` and of the mimic joints between it and its source."""
+    pending: list[Joint] = []
+    current = joint
+    while current.mimic is not None and current.name not in source:
+        pending.append(current)
+        current = parsed.joints[current.mimic.joint]
+    if current.name not in source:
+        source[current.name] = (index[current.name], 1.0, 0.0)
+    column, multiplier, offset = source[current.name]
+    for mimic_joint in reversed(pending):
+        assert mimic_joint.mimic is not None
+        m, o = mimic_joint.mimic.multiplier, mimic_joint.mimic.offset
+        multiplier, offset = m * multiplier, m * offset + o
+        source[mimic_joint.name] = (column, multiplier, offset)
 
 
 class Kinematics:
@@ -42,13 +51,16 @@ class Kinematics:
         for joint in parsed.joints.values():
             children.setdefault(joint.parent, []).append(joint)
         order: list[Joint] = []
+        depth: dict[str, int] = {parsed.root: 0}  # of each link
         stack = [parsed.root]
         while stack:  # depth first, children in file order
             link = stack.pop()
             kids = children.get(link, [])
             order.extend(kids)
+            for joint in kids:
+                depth[joint.child] = depth[link] + 1
             stack.extend(joint.child for joint in reversed(kids))
-        order.sort(key=lambda j: _depth(j, parsed))  # parents before children, stable
+        order.sort(key=lambda j: depth[j.parent])  # parents before children, stable
         self.order: tuple[Joint, ...] = tuple(order)
         self.parent_joint = {joint.child: joint for joint in order}
         self.root = parsed.root
@@ -56,21 +68,32 @@ class Kinematics:
             j.name for j in parsed.joints.values() if j.movable and j.mimic is None
         )
         index = {name: i for i, name in enumerate(self.joint_names)}
-        # Every one-value joint's value: multiplier * q[source] + offset (mimic chains folded).
-        self.source: dict[str, tuple[int, float, float]] = {}
+        # Every one-value joint's value: multiplier * q[source] + offset (mimic chains
+        # folded, each joint once: a mimic's source is its master's, composed).
+        folded: dict[str, tuple[int, float, float]] = {}
         for joint in order:
-            if not joint.movable:
-                continue
-            multiplier, offset, current = 1.0, 0.0, joint
-            while current.mimic is not None:
-                offset += multiplier * current.mimic.offset
-                multiplier *= current.mimic.multiplier
-                current = parsed.joints[current.mimic.joint]
-            self.source[joint.name] = (index[current.name], multiplier, offset)
-        self.origins = {joint.name: origin_matrix(joint) for joint in order}
-        self.axes = {joint.name: np.array(joint.axis) for joint in order}
-        self.hats = {name: _hat(axis) for name, axis in self.axes.items()}
-        self.hats2 = {name: k @ k for name, k in self.hats.items()}
+            if joint.movable:
+                _fold(joint, parsed, index, folded)
+        self.source = {joint.name: folded[joint.name] for joint in order if joint.movable}
+        # Every joint's numbers at once (one numpy call each, not one per joint).
+        count = len(order)
+        rpy = np.array([joint.rpy for joint in order], dtype=np.float64).reshape(count, 3)
+        origins = np.zeros((count, 4, 4))
+        origins[:, :3, :3] = _conventions.matrix_from_rpy(rpy)
+        origins[:, :3, 3] = np.array([joint.xyz for joint in order]).reshape(count, 3)
+        origins[:, 3, 3] = 1.0
+        axes = np.array([joint.axis for joint in order], dtype=np.float64).reshape(count, 3)
+        hats = np.zeros((count, 3, 3))
+        hats[:, 0, 1], hats[:, 0, 2], hats[:, 1, 2] = -axes[:, 2], axes[:, 1], -axes[:, 0]
+        hats[:, 1, 0], hats[:, 2, 0], hats[:, 2, 1] = axes[:, 2], -axes[:, 1], axes[:, 0]
+        hats2 = hats @ hats
+        for array in (origins, axes, hats, hats2):
+            array.flags.writeable = False  # shared by every call: never written
+        names = [joint.name for joint in order]
+        self.origins = dict(zip(names, origins, strict=True))
+        self.axes = dict(zip(names, axes, strict=True))
+        self.hats = dict(zip(names, hats, strict=True))
+        self.hats2 = dict(zip(names, hats2, strict=True))
 
     def values(self, q: Array) -> dict[str, Array]:
         """Each one-value joint's value (..., ) from q (..., n), mimic joints included."""
@@ -148,14 +171,6 @@ class Kinematics:
             link = joint.parent
         joints.reverse()
         return joints
-
-
-def _depth(joint: Joint, parsed: Parsed) -> int:
-    depth, link = 0, joint.parent
-    parents = {j.child: j.parent for j in parsed.joints.values()}
-    while link in parents:
-        depth, link = depth + 1, parents[link]
-    return depth
 
 
 def inverse(t: Array) -> Array:

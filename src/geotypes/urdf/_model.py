@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import re
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -118,15 +119,22 @@ def did_you_mean(name: str, known: object) -> str:
     return f" (did you mean {close[0]!r}?)" if close else ""
 
 
+#: The characters of URDF numbers (XML Schema decimals and doubles, ASCII digits) and
+#: XML's whitespace. Python's float() also reads "1_0" (as 10), other scripts' digits,
+#: "infinity", and str.split() splits at U+00A0: none of those is in a URDF number.
+_NUMERALS = re.compile(r"[0-9eE+\-. \t\r\n]*")
+
+
 def _floats(where: str, attribute: str, text: str | None, count: int) -> tuple[float, ...]:
     if text is None:
         return (0.0,) * count
-    parts = text.split()
     try:
-        values = tuple(float(part) for part in parts)
+        if _NUMERALS.fullmatch(text) is None:
+            raise ValueError(text)
+        values = tuple(map(float, text.split()))  # ASCII whitespace only, checked above
     except ValueError:
         raise UrdfError(f"{where}: {attribute}={text!r} is not {count} numbers") from None
-    if len(values) != count or not all(math.isfinite(v) for v in values):
+    if len(values) != count or not all(map(math.isfinite, values)):
         raise UrdfError(f"{where}: {attribute}={text!r} must be {count} finite numbers")
     return values
 
@@ -171,7 +179,7 @@ def _joint(element: ET.Element, order: int, links: Mapping[str, Link]) -> Joint:
     axis: tuple[float, ...] = (1.0, 0.0, 0.0)
     if axis_element is not None:
         axis = _floats(where, "axis xyz", axis_element.get("xyz", "1 0 0"), 3)
-    norm = math.sqrt(sum(a * a for a in axis))
+    norm = math.hypot(*axis)  # no overflow to inf (1e200) nor underflow of the squares
     if kind in (*MOVABLE_TYPES, "planar") and norm < 1e-12:
         raise UrdfError(f"{where}: the axis {axis} is zero; a {kind} joint needs a direction")
     if norm >= 1e-12:
@@ -213,15 +221,37 @@ def _joint(element: ET.Element, order: int, links: Mapping[str, Link]) -> Joint:
 
 
 def _root_element(source: str | Path) -> ET.Element:
-    text = str(source)
+    if isinstance(source, (bytes, bytearray, memoryview)):
+        raise UrdfError(
+            f"load: given {type(source).__name__}; give a path (str or Path) or the XML "
+            "text as str (decode the bytes first)"
+        )
+    if not isinstance(source, (str, Path)):
+        raise UrdfError(
+            f"load: give a path or the XML text (str or Path), given {type(source).__name__}"
+        )
+    # A byte order mark before the XML text is allowed (XML 1.0, section 4.3.3).
+    text = source.lstrip("\ufeff") if isinstance(source, str) else ""
+    if isinstance(source, str) and not text.strip():
+        raise UrdfError("load: given an empty text; give a path or the XML text")
     try:
-        if isinstance(source, Path) or not text.lstrip().startswith("<"):
-            path = Path(source)
-            if not path.exists():
-                raise UrdfError(f"no URDF file at {str(path)!r} (give a path or the XML text)")
+        if isinstance(source, str) and text.lstrip(" \t\r\n").startswith("<"):
+            return ET.fromstring(text)
+        path = Path(source)
+        try:
+            is_file = path.is_file()
+            is_directory = not is_file and path.is_dir()
+        except (OSError, ValueError) as error:  # a NUL, a name too long
+            raise UrdfError(f"no URDF file at {str(source)!r}: {error}") from None
+        if is_directory:
+            raise UrdfError(f"{str(path)!r} is a directory; give a URDF file or its XML text")
+        if not is_file:
+            raise UrdfError(f"no URDF file at {str(source)!r} (give a path or the XML text)")
+        try:
             return ET.parse(path).getroot()
-        return ET.fromstring(text)
-    except ET.ParseError as error:
+        except OSError as error:
+            raise UrdfError(f"cannot read the URDF file {str(path)!r}: {error}") from None
+    except (ET.ParseError, UnicodeError) as error:
         raise UrdfError(f"the URDF is not well-formed XML: {error}") from None
 
 
@@ -255,43 +285,48 @@ def parse(source: str | Path) -> Parsed:
         parent_joint[joint.child] = joint.name
     roots = [name for name in links if name not in parent_joint]
     if not roots:
-        cycle = _cycle(next(iter(links)), joints, parent_joint)
+        cycle = _first_cycle(links, joints, parent_joint)
         raise UrdfError(f"the joints form a cycle with no root link: {' -> '.join(cycle)}")
+    # Two trees, or a cycle hanging off nothing: name the cycle if there is one.
+    cycle = _first_cycle(links, joints, parent_joint)
+    if cycle:
+        raise UrdfError(f"the joints form a cycle: {' -> '.join(cycle)}")
     if len(roots) > 1:
-        # Either two trees, or a cycle hanging off nothing: name the cycle if there is one.
-        for link in links:
-            cycle = _cycle(link, joints, parent_joint)
-            if cycle:
-                raise UrdfError(f"the joints form a cycle: {' -> '.join(cycle)}")
         raise UrdfError(
             f"the robot has {len(roots)} root links ({', '.join(map(repr, roots))}); "
             "a URDF is one tree: connect them with a joint"
         )
-    for link in links:
-        cycle = _cycle(link, joints, parent_joint)
-        if cycle:
-            raise UrdfError(f"the joints form a cycle: {' -> '.join(cycle)}")
+    checked: set[str] = set()
     for joint in joints.values():
-        _check_mimic(joint, joints)
+        _check_mimic(joint, joints, checked)
     return Parsed(robot.get("name", ""), links, joints, roots[0])
 
 
-def _cycle(start: str, joints: Mapping[str, Joint], parent_joint: Mapping[str, str]) -> list[str]:
-    """The links of a cycle reached by walking up from ``start``, or []."""
-    seen: list[str] = []
-    link = start
-    while link in parent_joint:
-        if link in seen:
-            return [*seen[seen.index(link) :], link]
-        seen.append(link)
-        link = joints[parent_joint[link]].parent
+def _first_cycle(
+    links: Mapping[str, Link], joints: Mapping[str, Joint], parent_joint: Mapping[str, str]
+) -> list[str]:
+    """The links of the first cycle met walking up from each link in file order, or [].
+
+    Linear: a walk stops at a link an earlier walk found to lead to the root.
+    """
+    done: set[str] = set()
+    for start in links:
+        seen: dict[str, int] = {}  # link -> its position on this walk
+        link = start
+        while link in parent_joint and link not in done:
+            if link in seen:
+                return [*list(seen)[seen[link] :], link]
+            seen[link] = len(seen)
+            link = joints[parent_joint[link]].parent
+        done.update(seen)
     return []
 
 
-def _check_mimic(joint: Joint, joints: Mapping[str, Joint]) -> None:
-    seen = [joint.name]
+def _check_mimic(joint: Joint, joints: Mapping[str, Joint], checked: set[str]) -> None:
+    """The mimic chain from ``joint`` is sound; ``checked`` joints' chains already are."""
+    seen = {joint.name: None}
     current = joint
-    while current.mimic is not None:
+    while current.mimic is not None and current.name not in checked:
         master = current.mimic.joint
         if master not in joints:
             raise UrdfError(
@@ -306,5 +341,6 @@ def _check_mimic(joint: Joint, joints: Mapping[str, Joint]) -> None:
             )
         if master in seen:
             raise UrdfError(f"the mimic joints form a cycle: {' -> '.join([*seen, master])}")
-        seen.append(master)
+        seen[master] = None
         current = target
+    checked.update(seen)
