@@ -1373,3 +1373,16 @@ GRAPH_COINCIDENT_HINT: Final = (
 def format_graph(code: str, **fields: str) -> str:
     """The message of a RelationGraph refusal ``code`` from its template."""
     return GRAPH_MESSAGES[code].format(**fields)
+
+
+#: The refusal of a graph record that is not ``to_dict``'s data (``RelationGraph.from_dict``,
+#: before the graph is built: not a refusal of the graph itself).
+GRAPH_RECORD_CODE: Final = Code(
+    "geo-graph-record", "a record given to from_dict is not what to_dict writes"
+)
+GRAPH_RECORD_MESSAGE: Final = "{operation}: {where}: {field} must be {expected}, given {given}{why}"
+
+
+def format_graph_record(**fields: str) -> str:
+    """The message of a refused graph record: the item, the field, expected and given."""
+    return GRAPH_RECORD_MESSAGE.format(**fields)

@@ -23,7 +23,7 @@ import numpy as np
 
 from geotypes import _relations, rules
 from geotypes._relation import CoordRelation, Relation
-from geotypes.graph import _plan
+from geotypes.graph import _plan, _records
 from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
 from geotypes.graph._errors import (
     GraphAttachmentError,
@@ -613,6 +613,7 @@ class RelationGraph:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> RelationGraph:
         """A graph from ``to_dict`` data: every relation is built and added again."""
+        _records.check(data, FORMAT, VERSION)  # a RecordError naming the item, or sound data
         where = "RelationGraph.from_dict"
         if not isinstance(data, Mapping) or data.get("format") != FORMAT:
             raise ValueError(f"{where}: not a {FORMAT} record (no 'format': {FORMAT!r})")
