@@ -23,6 +23,7 @@ from geotypes import PoseCoord, TwistCoord, WrenchCoord
 
 if TYPE_CHECKING:
     from geotypes import RelationGraph
+from geotypes.ros import _checks
 from geotypes.ros._messages import (
     RosError,
     from_odometry,
@@ -136,7 +137,10 @@ def write_bag(
     plugin = {"mcap": StoragePlugin.MCAP, "sqlite3": StoragePlugin.SQLITE3}.get(storage)
     if plugin is None:
         raise RosError(f"storage must be 'mcap' or 'sqlite3', given {storage!r}")
-    with Writer(Path(path), version=9, storage_plugin=plugin) as writer:
+    with (
+        _checks.bag_error(path, "write the bag"),
+        Writer(Path(path), version=9, storage_plugin=plugin) as writer,
+    ):
         for topic, items in topics.items():
             if not items:
                 continue
@@ -151,13 +155,18 @@ def write_bag(
 
 def _messages(
     path: str | Path, topics: tuple[str, ...], expected: str
-) -> Iterator[tuple[str, Any]]:
+) -> Iterator[tuple[str, int, Any]]:
+    """(topic, number on the topic from 1, message) of each message of ``topics``."""
     try:
         from rosbags.highlevel import AnyReader
         from rosbags.typesys import Stores, get_typestore
     except ImportError:
         raise ImportError("reading bags needs rosbags: pip install 'geotypes[ros]'") from None
-    with AnyReader([Path(path)], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as reader:
+    counts = dict.fromkeys(topics, 0)
+    with (
+        _checks.bag_error(path, f"read {', '.join(topics)} from the bag"),
+        AnyReader([Path(path)], default_typestore=get_typestore(Stores.ROS2_HUMBLE)) as reader,
+    ):
         connections = [c for c in reader.connections if c.topic in topics]
         if not connections:  # an empty filter would read every topic
             return
@@ -168,7 +177,13 @@ def _messages(
                     f"not {expected}"
                 )
         for connection, _, raw in reader.messages(connections=connections):
-            yield connection.topic, reader.deserialize(raw, connection.msgtype)
+            counts[connection.topic] += 1
+            message = reader.deserialize(raw, connection.msgtype)
+            yield connection.topic, counts[connection.topic], message
+
+
+def _read_transform(transform: Any) -> tuple[PoseCoord, int]:
+    return from_transform_stamped(transform), stamp_of(transform)
 
 
 def _batch(kind: type[Any], singles: list[Any], stamps: list[int]) -> Stamped:
@@ -183,11 +198,10 @@ def read_tf(path: str | Path, *, topics: tuple[str, str] = ("/tf", "/tf_static")
     dynamic_topic, static_topic = topics
     static: dict[tuple[str, str], tuple[int, PoseCoord]] = {}
     dynamic: dict[tuple[str, str], tuple[list[PoseCoord], list[int]]] = {}
-    for topic, message in _messages(path, topics, "tf2_msgs/msg/TFMessage"):
+    for topic, number, message in _messages(path, topics, "tf2_msgs/msg/TFMessage"):
         for transform in message.transforms:
-            pose = from_transform_stamped(transform)
+            pose, stamp = _checks.in_bag(path, topic, number, transform, _read_transform)
             pair = (pose.names[5], pose.names[2])  # (ref_body, body) = (parent, child)
-            stamp = stamp_of(transform)
             if topic == static_topic:
                 if pair not in static or static[pair][0] <= stamp:
                     static[pair] = (stamp, pose)
@@ -220,11 +234,11 @@ def read_odometry(path: str | Path, topic: str) -> tuple[Stamped, Stamped]:
     twists: list[TwistCoord] = []
     stamps: list[int] = []
     frames: set[tuple[str, ...]] = set()
-    for _, message in _messages(path, (topic,), "nav_msgs/msg/Odometry"):
-        pose, twist = from_odometry(message)
+    for _, number, message in _messages(path, (topic,), "nav_msgs/msg/Odometry"):
+        pose, twist = _checks.in_bag(path, topic, number, message, from_odometry)
         poses.append(pose)
         twists.append(twist)
-        stamps.append(stamp_of(message))
+        stamps.append(_checks.in_bag(path, topic, number, message, stamp_of))
         frames.add(pose.names)
     if not poses:
         raise RosError(f"{topic}: no messages in {str(path)!r}")
@@ -239,10 +253,19 @@ def read_wrenches(
     wrenches: list[WrenchCoord] = []
     stamps: list[int] = []
     frames: set[tuple[str, ...]] = set()
-    for _, message in _messages(path, (topic,), "geometry_msgs/msg/WrenchStamped"):
-        wrench = from_wrench_stamped(message, body=body, ref_body=ref_body, point=point)
+    for _, number, message in _messages(path, (topic,), "geometry_msgs/msg/WrenchStamped"):
+        wrench = _checks.in_bag(
+            path,
+            topic,
+            number,
+            message,
+            from_wrench_stamped,
+            body=body,
+            ref_body=ref_body,
+            point=point,
+        )
         wrenches.append(wrench)
-        stamps.append(stamp_of(message))
+        stamps.append(_checks.in_bag(path, topic, number, message, stamp_of))
         frames.add(wrench.names)
     if not wrenches:
         raise RosError(f"{topic}: no messages in {str(path)!r}")

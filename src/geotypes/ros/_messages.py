@@ -36,6 +36,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from geotypes import PoseCoord, TwistCoord, WrenchCoord
+from geotypes.ros import _checks
 
 # The classes' constructors and representation methods are generated from the rules
 # table at import time; their typed interface is the stub package, which this module's
@@ -72,8 +73,12 @@ class RosError(ValueError):
 
 def stamp_of(msg: Any) -> int:
     """The message's ``header.stamp`` in integer nanoseconds."""
-    stamp = msg.header.stamp
-    return int(stamp.sec) * _NS + int(stamp.nanosec)
+    return _checks.stamp(_kind(msg), msg)
+
+
+def _kind(msg: Any) -> str:
+    """The message's type name for errors: ``TransformStamped`` (rosbags' or rclpy's)."""
+    return str(getattr(type(msg), "__msgtype__", type(msg).__name__)).rsplit("/", 1)[-1]
 
 
 def _vector(v: Any) -> list[float]:
@@ -108,6 +113,7 @@ def from_transform_stamped(
     ``parent`` / ``child``, when given, are the frames the caller expects: a
     message naming others is an error (and the names are typed as given).
     """
+    _checks.transform_stamped(msg)
     parent = _frame("TransformStamped", msg.header.frame_id, "header.frame_id", parent)
     child = _frame("TransformStamped", msg.child_frame_id, "child_frame_id", child)
     transform = msg.transform
@@ -118,6 +124,7 @@ def from_transform_stamped(
 
 def from_pose_stamped(msg: Any, *, child: str, parent: str | None = None) -> PoseCoord:
     """The pose of frame ``child`` (the caller's name) w.r.t. ``header.frame_id``, in it."""
+    _checks.pose_stamped(msg)
     parent = _frame("PoseStamped", msg.header.frame_id, "header.frame_id", parent)
     child = _frame("PoseStamped", child, "child")
     pose = msg.pose
@@ -133,6 +140,7 @@ def from_odometry(
     base_link); the twist is at the child's origin. ``parent`` / ``child``, when
     given, are checked against the message.
     """
+    _checks.odometry(msg)
     parent = _frame("Odometry", msg.header.frame_id, "header.frame_id", parent)
     child = _frame("Odometry", msg.child_frame_id, "child_frame_id", child)
     pose = msg.pose.pose
@@ -158,6 +166,7 @@ def from_twist_stamped(
     At the origin of ``header.frame_id`` unless ``point`` names another point;
     ``frame``, when given, is checked against ``header.frame_id``.
     """
+    _checks.twist_stamped(msg)
     frame = _frame("TwistStamped", msg.header.frame_id, "header.frame_id", frame)
     twist = msg.twist
     result: TwistCoord = _Twist(
@@ -180,6 +189,7 @@ def from_wrench_stamped(
     sensor's measuring frame) unless ``point`` names another point; ``frame``,
     when given, is checked against ``header.frame_id``.
     """
+    _checks.wrench_stamped(msg)
     frame = _frame("WrenchStamped", msg.header.frame_id, "header.frame_id", frame)
     wrench = msg.wrench
     wrenched: WrenchCoord = _Wrench(
