@@ -208,3 +208,9 @@ def test_an_unreadable_file_is_a_urdf_error(tmp_path: Path) -> None:
 def test_a_text_with_a_lone_surrogate_is_a_urdf_error() -> None:
     with pytest.raises(UrdfError, match="not well-formed"):
         load('<robot name="\udcff"><link name="a"/></robot>')
+
+
+def test_a_mimic_chain_whose_product_overflows_is_refused() -> None:
+    text = _mimic_chain(4).replace('multiplier="1"', 'multiplier="1e200"')
+    with pytest.raises(UrdfError, match="joint 'j3': its mimic chain's multiplier inf"):
+        load(text)

@@ -7,6 +7,7 @@ parent at the child's origin in the child's frame. ``_robot`` puts the names on.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -40,6 +41,11 @@ def _fold(
         assert mimic_joint.mimic is not None
         m, o = mimic_joint.mimic.multiplier, mimic_joint.mimic.offset
         multiplier, offset = m * multiplier, m * offset + o
+        if not (math.isfinite(multiplier) and math.isfinite(offset)):
+            raise UrdfError(
+                f"joint {mimic_joint.name!r}: its mimic chain's multiplier {multiplier:g} and "
+                f"offset {offset:g} overflow (the products of the chain's <mimic> values)"
+            )
         source[mimic_joint.name] = (column, multiplier, offset)
 
 
