@@ -275,3 +275,26 @@ def test_a_bag_that_is_not_a_bag_is_a_ros_error(tmp_path: Path, reader: str) -> 
     for path in (tmp_path / "missing", tmp_path / "file", broken, tmp_path):
         with pytest.raises(RosError, match=re.escape(str(path))):
             READERS[reader](path)
+
+
+class _Ros1Time:
+    def __init__(self, secs: object, nsecs: object) -> None:
+        self.secs, self.nsecs = secs, nsecs
+
+
+class _Ros1Header:
+    def __init__(self, secs: object, nsecs: object) -> None:
+        self.stamp, self.frame_id, self.seq = _Ros1Time(secs, nsecs), "odom", 0
+
+
+class _Ros1Message:
+    def __init__(self, secs: object, nsecs: object) -> None:
+        self.header = _Ros1Header(secs, nsecs)
+
+
+def test_ros1_stamps_are_checked_the_same_way() -> None:
+    assert stamp_of(_Ros1Message(3, 5)) == 3_000_000_005
+    with pytest.raises(RosError, match=r"header\.stamp\.nsecs must be in"):
+        stamp_of(_Ros1Message(3, 2_000_000_000))
+    with pytest.raises(RosError, match=r"header\.stamp\.secs must be an integer"):
+        stamp_of(_Ros1Message(3.5, 0))

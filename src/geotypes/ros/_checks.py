@@ -99,21 +99,19 @@ def _distinct_frames(kind: str, message: Any) -> None:
 
 
 def stamp(kind: str, message: Any) -> int:
-    """``header.stamp`` in integer nanoseconds: ``sec`` an integer, ``nanosec`` in [0, 10^9)."""
-    sec = _field(kind, message, "header.stamp.sec")
-    nanosec = _field(kind, message, "header.stamp.nanosec")
-    # sec is an int32 in the message, but any integer is exact here: only its type is checked.
-    for name, value, low, high in (
-        ("sec", sec, None, None),
-        ("nanosec", nanosec, 0, _NS - 1),
-    ):
+    """``header.stamp`` in integer nanoseconds: whole seconds, nanoseconds in [0, 10^9).
+
+    ROS 2's ``builtin_interfaces/Time`` (``sec``, ``nanosec``) or ROS 1's (``secs``,
+    ``nsecs``). ``sec`` is an int32 in the message, but any integer is exact here.
+    """
+    raw = _field(kind, message, "header.stamp")
+    names = ("secs", "nsecs") if hasattr(raw, "secs") else ("sec", "nanosec")
+    sec, nanosec = (_field(kind, message, f"header.stamp.{name}") for name in names)
+    for name, value, bounded in ((names[0], sec, False), (names[1], nanosec, True)):
         if isinstance(value, bool) or not isinstance(value, Integral):
-            _fail(
-                f"{kind}: header.stamp.{name} must be an integer (builtin_interfaces/Time), "
-                f"given {value!r}"
-            )
-        if low is not None and high is not None and not low <= int(value) <= high:
-            _fail(f"{kind}: header.stamp.{name} must be in [{low}, {high}], given {int(value)}")
+            _fail(f"{kind}: header.stamp.{name} must be an integer (a Time), given {value!r}")
+        if bounded and not 0 <= int(value) < _NS:
+            _fail(f"{kind}: header.stamp.{name} must be in [0, {_NS - 1}], given {int(value)}")
     return int(sec) * _NS + int(nanosec)
 
 
