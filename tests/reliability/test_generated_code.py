@@ -206,3 +206,22 @@ def test_every_hostile_name_in_one_module_type_checks(tmp_path: Path) -> None:
     assert module.ROBOT == "r\U0001f600²"
     _check_exact(module, text, links, joints)
     assert _mypy(tmp_path, path) == []
+
+
+def test_the_cli_reports_bad_files_without_a_traceback(tmp_path: Path) -> None:
+    urdf = tmp_path / "r.urdf"
+    urdf.write_text(_chain("r", ["a", "b"], ["j"]))
+    for arguments in (
+        [str(tmp_path)],  # a directory
+        [str(urdf), "-o", str(tmp_path / "missing" / "out.py")],
+        [str(urdf), "-o", str(tmp_path)],
+    ):
+        done = subprocess.run(
+            [sys.executable, "-m", "geotypes.urdf", "names", *arguments],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        assert done.returncode == 1, done.stderr
+        assert done.stderr.startswith("error: "), done.stderr
+        assert "Traceback" not in done.stderr

@@ -37,8 +37,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     if args.output is None:
         sys.stdout.write(text)
-    else:
+        return 0
+    try:
         args.output.write_text(text, encoding="utf-8")
+    except OSError as error:
+        print(
+            f"error: cannot write {str(args.output)!r}: {error.strerror or error}", file=sys.stderr
+        )
+        return 1
     return 0
 
 

@@ -17,8 +17,9 @@ __all__ = ["constant_name", "names_module"]
 
 
 #: The module's own names: a link or joint constant never takes one of them.
-RESERVED = frozenset({"ROBOT", "LINKS", "JOINT_NAMES", "Final", "Literal", "Link", "Joint"})
-RESERVED |= {"MovableJoint"}
+RESERVED = frozenset(
+    {"ROBOT", "LINKS", "JOINT_NAMES", "Final", "Literal", "Frame", "Link", "Joint", "MovableJoint"}
+)
 
 
 def _identifier_char(char: str) -> str:
