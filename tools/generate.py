@@ -302,6 +302,7 @@ def stub_relation(relation: rules.Relation) -> list[str]:
         lines += constructor_overloads(
             relation, name, [f"{a}: ArrayLike" for a in arrays], classmethod=True
         )
+    lines += stub_of(relation)
     if relation.name in REPRESENTED:
         lines += stub_representations(relation, REPRESENTED[relation.name])
     for slot in relation.slots:
@@ -429,6 +430,76 @@ def stub_frame() -> list[str]:
     ]
 
 
+#: The LiteralString TypeVar of each Frame field ``of`` reads: (argument, field) -> TypeVar.
+FRAME_TYPEVARS = {
+    ("frame", "name"): literal_var("point"),
+    ("frame", "body"): literal_var("body"),
+    ("ref", "name"): literal_var("ref_point"),
+    ("ref", "body"): literal_var("ref_body"),
+    ("coord", "name"): literal_var("coord_frame"),
+}
+
+
+def frame_params(
+    mapping: rules.FrameMapping, variant: str, *, coord: bool
+) -> tuple[dict[str, str], list[str]]:
+    """The Frame parameters of ``of`` (or a query by frames) and the result's arguments.
+
+    ``variant`` ``literal``: each field read is its LiteralString TypeVar (pyright and
+    mypy keep the literals), a field not read is Any; ``str``: Any everywhere. With
+    ``coord`` False a ``default`` coordinate frame is the reference frame's.
+    """
+    sources = list(mapping.sources)
+    if mapping.coord == "default" and not coord:
+        sources = [("ref", "name") if src == ("coord", "name") else src for src in sources]
+    used = set(sources)
+    params: dict[str, str] = {}
+    operands = list(mapping.frames) + (["coord"] if coord else [])
+    for operand in operands:
+        fields = [
+            FRAME_TYPEVARS[(operand, field)]
+            if variant == "literal" and (operand, field) in used
+            else "Any"
+            for field in ("name", "body")
+        ]
+        params[operand] = f"Frame[{', '.join(fields)}]"
+    args = [FRAME_TYPEVARS[src] if variant == "literal" else "Any" for src in sources]
+    return params, args
+
+
+def _of_coord_variants(mapping: rules.FrameMapping) -> tuple[bool, ...]:
+    """Whether each literal overload of ``of`` takes ``coord=``: positions both ways."""
+    return {"default": (False, True), "required": (True,)}.get(mapping.coord, (False,))
+
+
+def stub_of(relation: rules.Relation) -> list[str]:
+    """``<relation>.of(frame, ref, [numbers], [coord=])``: the long form's names from frames."""
+    mapping = rules.FRAME_MAPPINGS[relation.name]
+    arrays = constructor_arrays(relation)
+    positional = [a for a in arrays if a != "*" and a.startswith("numbers")]
+    keywords = [a for a in arrays if a != "*" and not a.startswith("numbers")]
+    doc = f"The {relation.summary}, from frames: exactly the long form's names."
+    lines: list[str] = []
+    variants = [("literal", c) for c in _of_coord_variants(mapping)]
+    variants.append(("str", mapping.coord in ("default", "required")))
+    for variant, coord in variants:
+        frames, args = frame_params(mapping, variant, coord=coord)
+        params = ["cls", *(f"{o}: {frames[o]}" for o in mapping.frames), *positional]
+        named = [f"coord: {frames['coord']}"] if coord else []
+        if variant == "str" and mapping.coord == "default":
+            named = [f"coord: {frames['coord']} = ..."]
+        if named or keywords:
+            params += ["*", *named, *keywords]
+        sig = f"    def of({', '.join(params)}) -> {generic(relation.name, args)}:"
+        if variant == "literal":
+            sig += " ...  # pyright: ignore[reportOverlappingOverload]"
+        else:  # the last overload carries the docstring
+            sig += "  # type: ignore[overload-cannot-match]"
+        lines += ["    @overload", "    @classmethod", sig]
+    lines.append(f'        """{doc}"""')
+    return lines
+
+
 def stub_semantic_error() -> list[str]:
     """SemanticError, with the signature of ``geotypes._errors.SemanticError``."""
     cls = _errors.SemanticError
@@ -468,9 +539,29 @@ def stub_graph_query(method: str, relation: rules.Relation) -> list[str]:
         "    @overload",
         f"    def {method}(self, {params}) -> {exact}: ...",
         "    @overload",
-        f"    def {method}(self, {plain}) -> {loose}:  # type: ignore[overload-cannot-match]",
+        f"    def {method}(self, {plain}) -> {loose}: ...  # type: ignore[overload-cannot-match]",
+        *stub_graph_query_by_frames(method, relation),
         f'        """{doc}"""',
     ]
+
+
+def stub_graph_query_by_frames(method: str, relation: rules.Relation) -> list[str]:
+    """The query by frames (``graph.pose(tcp, base)``): the mapping of ``of``, the last
+    overload (which carries the docstring) Any in every slot."""
+    mapping = rules.FRAME_MAPPINGS[relation.name]
+    lines: list[str] = []
+    variants = [("literal", c) for c in _of_coord_variants(mapping)]
+    variants.append(("str", mapping.coord in ("default", "required")))
+    for variant, coord in variants:
+        frames, args = frame_params(mapping, variant, coord=coord)
+        params = ["self", *(f"{o}: {frames[o]}" for o in mapping.frames), "/"]
+        if coord:
+            default = " = ..." if variant == "str" and mapping.coord == "default" else ""
+            params += ["*", f"coord: {frames['coord']}{default}"]
+        sig = f"    def {method}({', '.join(params)}) -> {generic(relation.name, args)}:"
+        sig += " ..." if variant == "literal" else "  # type: ignore[overload-cannot-match]"
+        lines += ["    @overload", sig]
+    return lines
 
 
 def stub_graph() -> list[str]:
@@ -484,6 +575,10 @@ def stub_graph() -> list[str]:
         "    def __init__(",
         "        self, message: str, *, relation: str, residual: Mapping[str, float]",
         "    ) -> None: ...",
+        "",
+        "",
+        "# A name of a derivation's query, or a frame (its mapping as the queries').",
+        "_Name: TypeAlias = str | Frame[Any, Any]",
         "",
         "",
         "class RelationGraph:",
@@ -512,11 +607,11 @@ def stub_graph() -> list[str]:
     for method, name in GRAPH_QUERIES.items():
         lines += stub_graph_query(method, rules.RELATIONS[name])
     lines += [
-        "    def plan(self, kind: str, *names: str, **named: str) -> Any:",
+        "    def plan(self, kind: str, *names: _Name, **named: _Name) -> Any:",
         '        """The derivation of a query, as names-only steps."""',
-        "    def derivable(self, kind: str, *names: str, **named: str) -> bool:",
+        "    def derivable(self, kind: str, *names: _Name, **named: _Name) -> bool:",
         '        """Whether the query can be derived."""',
-        "    def explain(self, kind: str, *names: str, **named: str) -> str:",
+        "    def explain(self, kind: str, *names: _Name, **named: _Name) -> str:",
         '        """The derivation of a query as geotypes code that type-checks and runs."""',
         "    def check(self) -> list[Any]:",
         '        """Every diagnostic of the graph."""',
@@ -742,6 +837,42 @@ def graph_codes_table() -> str:
     return table(("code", "RelationGraph refuses when"), rows)
 
 
+FRAMES_DOC = ROOT / "docs" / "frames.md"
+
+_FRAME_FIELD = {"name": "{}", "body": "{}.body"}
+_FRAME_ARG = {"frame": "f", "ref": "r", "coord": "coord"}
+_COORD_WORDS = {
+    "none": "no coordinate frame",
+    "pinned": "pinned: `r` (no parameter)",
+    "default": "`coord=` (a Frame), default `r`",
+    "required": "`coord=` (a Frame), **required**",
+}
+
+
+def frames_table() -> str:
+    """The mapping of ``of`` (rules.FRAME_MAPPINGS): the name each slot takes from frames."""
+    rows = []
+    for name, mapping in rules.FRAME_MAPPINGS.items():
+        relation = rules.RELATIONS[name]
+        numbers = ", numbers" if relation.coordinate else ""
+        coord = ", coord=..." if mapping.coord in ("default", "required") else ""
+        call = f"{name}.of({', '.join(_FRAME_ARG[f] for f in mapping.frames)}{numbers}{coord})"
+        slots = ", ".join(
+            f"{slot} = {_FRAME_FIELD[field].format(_FRAME_ARG[operand])}"
+            for slot, (operand, field) in zip(relation.slots, mapping.sources, strict=True)
+        )
+        rows.append((code(call), slots, _COORD_WORDS[mapping.coord]))
+    return table(("call", "names of the relation", "coordinate frame"), rows)
+
+
+def render_frames_doc(current: str) -> str:
+    """docs/frames.md with its generated table replaced."""
+    name = "frames"
+    block = f"{begin(name)}\n{frames_table()}\n{end(name)}"
+    pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
+    return pattern.sub(lambda _: block, current, count=1)
+
+
 SECTIONS = {"relations": relations_table, "operations": operations_table, "codes": codes_table}
 SECTIONS["graph_codes"] = graph_codes_table
 
@@ -788,6 +919,11 @@ def outputs() -> list[Output]:
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
         Output(README, render_readme(readme)),
+        *(
+            [Output(FRAMES_DOC, render_frames_doc(FRAMES_DOC.read_text(encoding="utf-8")))]
+            if FRAMES_DOC.exists()
+            else []
+        ),
     ]
 
 
