@@ -214,3 +214,14 @@ def test_a_mimic_chain_whose_product_overflows_is_refused() -> None:
     text = _mimic_chain(4).replace('multiplier="1"', 'multiplier="1e200"')
     with pytest.raises(UrdfError, match="joint 'j3': its mimic chain's multiplier inf"):
         load(text)
+
+
+def test_transforms_that_overflow_are_a_urdf_error_not_inf() -> None:
+    text = _chain(4).replace('xyz="0 0 0.1"', 'xyz="0 0 1e308"')
+    model = load(text)
+    q = np.zeros(len(model.joint_names))
+    with pytest.raises(UrdfError, match="overflows float64"):
+        model.link_transforms(q)
+    with pytest.raises(UrdfError, match="overflows float64"):
+        model.pose("l3", "l0", q)
+    assert np.isfinite(np.asarray(model.pose("l1", "l0", q))).all()

@@ -147,8 +147,11 @@ class Kinematics:
     def link_transforms(self, local: Mapping[str, Array]) -> dict[str, Array]:
         """Each link w.r.t. the root link, (..., 4, 4)."""
         world: dict[str, Array] = {self.root: np.eye(4)}
+        with np.errstate(over="ignore", invalid="ignore"):  # refused below, by name
+            for joint in self.order:
+                world[joint.child] = world[joint.parent] @ local[joint.name]
         for joint in self.order:
-            world[joint.child] = world[joint.parent] @ local[joint.name]
+            _finite(f"link {joint.child!r} w.r.t. the root link {self.root!r}", world[joint.child])
         return world
 
     def joint_twist(self, joint: Joint, rate: Array) -> Array:
@@ -164,9 +167,11 @@ class Kinematics:
         if not joints:
             return _EYE4
         result: Array = local[joints[0].name]
-        for joint in joints[1:]:
-            result = result @ local[joint.name]
-        return result
+        with np.errstate(over="ignore", invalid="ignore"):  # refused below, by name
+            for joint in joints[1:]:
+                result = result @ local[joint.name]
+        where = f"link {joints[-1].child!r} w.r.t. link {joints[0].parent!r}"
+        return _finite(where, result)
 
     def path(self, link: str) -> list[Joint]:
         """The joints from the root down to ``link``."""
@@ -177,6 +182,16 @@ class Kinematics:
             link = joint.parent
         joints.reverse()
         return joints
+
+
+def _finite(where: str, transform: Array) -> Array:
+    """``transform``, unless float64 overflowed computing it: a UrdfError, never inf."""
+    if not np.isfinite(transform).all():
+        raise UrdfError(
+            f"the transform of {where} overflows float64 (the joints' translations add up "
+            "beyond 1.8e308)"
+        )
+    return transform
 
 
 def inverse(t: Array) -> Array:
