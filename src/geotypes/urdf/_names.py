@@ -4,12 +4,16 @@
 that builds or queries relations with these constants gets ``Literal`` types,
 so the mypy plugin checks every operation on them as if the names were typed
 by hand, and a link renamed in the URDF is a type error after regenerating.
+Each link also gets its frame (``PANDA_HAND_TCP_FRAME``: ``Frame("panda_hand_tcp")``,
+typed ``Frame[Literal[...], Literal[...]]``, point, axes and body the link, as the
+relations name them), and ``Link`` types the robot: ``UrdfModel[Link]``.
 """
 
 from __future__ import annotations
 
 import keyword
 import unicodedata
+from typing import Any
 
 from geotypes.urdf._robot import UrdfModel
 
@@ -45,7 +49,7 @@ def constant_name(name: str) -> str:
     return text
 
 
-def names_module(model: UrdfModel, *, command: str = "") -> str:
+def names_module(model: UrdfModel[Any], *, command: str = "") -> str:
     """The source of the names module of ``model`` (links with the model's prefix)."""
     constants: dict[str, str] = dict.fromkeys(RESERVED, "")
     lines_links: list[str] = []
@@ -71,6 +75,18 @@ def names_module(model: UrdfModel, *, command: str = "") -> str:
             )
         constants[constant] = name
         lines_joints.append(f"{constant}: Final = {_literal(name)}")
+    lines_frames: list[str] = []
+    for value in link_values:
+        constant = constant_name(value) + "_FRAME"
+        if constant in constants:
+            raise ValueError(
+                f"the frame of link {value!r} and {constants[constant]!r} both become the "
+                f"constant {constant}"
+            )
+        literal = f"Literal[{_literal(value)}]"
+        lines_frames.append(
+            f"{constant}: Final[Frame[{literal}, {literal}]] = Frame({_literal(value)})"
+        )
     by_value = {value: constant for constant, value in constants.items() if value}
     movable = list(model.joint_names)
     made = command or "python -m geotypes.urdf names"
@@ -87,6 +103,8 @@ def names_module(model: UrdfModel, *, command: str = "") -> str:
         "",
         "from typing import Final, Literal",
         "",
+        "from geotypes import Frame",
+        "",
         f"ROBOT: Final = {_literal(model.name)}",
         "",
         "# Links (body, point and orientation frame names).",
@@ -94,6 +112,9 @@ def names_module(model: UrdfModel, *, command: str = "") -> str:
         "",
         "# Joints.",
         *lines_joints,
+        "",
+        "# The frame of each link: point and orientation frame L, fixed to body L.",
+        *lines_frames,
         "",
         "#: Every link name, in file order.",
         *_block("LINKS: Final = (", [by_value[v] for v in link_values], ")"),
