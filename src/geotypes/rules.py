@@ -1286,6 +1286,14 @@ def quote(name: str) -> str:
     return f'"{name}"'
 
 
+def show_role(role: str) -> str:
+    """How a role appears in messages (third edition: a name typed by a ``NewType`` over
+    ``str``, known statically only by what it stands for): by its name, unquoted, as the
+    annotation spells it (``expected BaseFrame, given OdomFrame``). The runtime never
+    sees a role (its value is a ``str``), so it shows the strings, by :func:`quote`."""
+    return role
+
+
 def one_of(names: frozenset[str]) -> str:
     """The names a constrained type variable allows, as messages show them."""
     return "one of " + ", ".join(quote(name) for name in sorted(names))

@@ -4,7 +4,8 @@
 ``PositionCoord[Literal["e"], Literal["C"], Literal["f"], Literal["D"], Literal["r"]]``
 without annotations. String literals, ``Final`` constants and members of ``str``
 enums give literals; a plain ``str`` gives ``Any`` in its slot (an unknown name,
-compatible with every annotation); ``Any`` and type variables stay as they are.
+compatible with every annotation); ``Any``, type variables and roles (a ``NewType``
+over ``str``: ``BaseFrame(param)``) stay as they are.
 Splatted names (``PoseCoord(*pose.names, numbers)``) are spread over the slots.
 
 Checked here: the pinned coordinate frame of orientations and poses, empty names
@@ -65,11 +66,15 @@ from geotypes.rules import (
 from geotypes_mypy._arguments import by_parameter, has_splat
 from geotypes_mypy._codes import ERROR_CODES, NAME, UNCHECKED
 from geotypes_mypy._names import (
+    Verdict,
     from_error,
     known_to_differ,
     literal_of,
     names_of,
+    role_of,
     unknown_name,
+    unknown_side,
+    verdict,
 )
 from geotypes_mypy._operations import PACKAGE
 
@@ -83,11 +88,13 @@ def _slot_type(typ: Type) -> Type | None:
     if isinstance(proper, LiteralType) and isinstance(proper.value, str):
         return None if proper.is_enum_literal() else proper  # an enum that is not a str
     if isinstance(proper, UnionType):
-        if names_of(proper).known:
+        if names_of(proper).atoms() is not None:  # literals (and roles)
             return UnionType.make_union([literal_of(item) for item in proper.items])
         return unknown_name()
     if isinstance(proper, (AnyType, TypeVarType)):
         return proper  # kept: Any, and the type variables of generic helpers
+    if isinstance(proper, Instance) and role_of(proper.type) is not None:
+        return proper  # a role: checked by what it stands for
     if isinstance(proper, Instance) and any(b.fullname == "builtins.str" for b in proper.type.mro):
         return unknown_name()  # a plain str: left to the runtime
     return None
@@ -167,12 +174,12 @@ def _check_pinned(
             context,
             code=ERROR_CODES[constraint.family],
         )
-    elif not (given_names.known and expected_names.known) and not (
+    elif verdict(given_names, expected_names) is Verdict.UNKNOWN and not (
         from_error(given_names) or from_error(expected_names)
     ):
-        unknown = given_names if not given_names.known else expected_names
+        side = unknown_side(given_names, expected_names)
         ctx.api.fail(
-            format_unchecked(None, relation.name, constraint, unknown.shown()),
+            format_unchecked(None, relation.name, constraint, side.shown()),
             context,
             code=UNCHECKED,
         )

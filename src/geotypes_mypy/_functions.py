@@ -90,9 +90,9 @@ from geotypes.rules import (
 from geotypes_mypy._arguments import star2_item, star_item
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
 from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
-from geotypes_mypy._names import Names, literal_of, names_of
+from geotypes_mypy._names import Names, Role, literal_of, names_of, unknown_side
 from geotypes_mypy._operations import PACKAGE
-from geotypes_mypy._typevars import is_name, names_differ, variable_of
+from geotypes_mypy._typevars import is_name, names_differ, unknown, variable_of
 
 #: Every context a hook of the plugin receives.
 HookContext = (
@@ -327,7 +327,9 @@ def _formal(
 
 def _checks(related: tuple[str, Instance], variables: dict[TypeVarId, TypeVarType]) -> bool:
     """Some slot of the relation states a name: a literal, or a name variable."""
-    return any(names_of(arg).known or _uses(arg, variables) for arg in related[1].args)
+    return any(
+        names_of(arg).atoms() is not None or _uses(arg, variables) for arg in related[1].args
+    )
 
 
 def plan_of(label: str, signature: CallableType) -> Plan | None:
@@ -393,12 +395,10 @@ class _Call:
             )
             self.fail(message, at, call_family(given_ref, expected_ref))
             self.union_note(given, expected, at)
-        elif not (is_name(given) and is_name(expected)):
+        elif unknown(given, expected):  # str, Any, or a role against a literal
             self.unknown += 1
-            unknown = given if not is_name(given) else expected
-            self.unchecked(
-                format_call_unchecked(label, given_ref, expected_ref, unknown.shown()), at
-            )
+            side = unknown_side(given, expected)
+            self.unchecked(format_call_unchecked(label, given_ref, expected_ref, side.shown()), at)
 
     def unchecked(self, message: str, at: Context) -> None:
         if message not in self.reported and not self.quiet:
@@ -457,10 +457,12 @@ class _Call:
         return False
 
     def declared(self, given: Names, ref: CallRef, declared: Type, at: Context) -> None:
-        """A slot annotated with a literal (or a type variable of the caller's scope)."""
+        """A slot annotated with a literal or a role (or a type variable of the caller's
+        scope)."""
         expected = names_of(declared)
-        if expected.values is not None:
-            if given.values is not None and given.values <= expected.values:
+        allowed = expected.atoms()
+        if allowed is not None:
+            if _allows(allowed, given):
                 return  # a name the annotation allows
         elif variable_of(expected) is None:
             return  # str, Any: the annotation says nothing
@@ -509,6 +511,19 @@ class _Call:
             bound = self.bindings.get(variable)
             env[variable] = bound.names.type if bound else AnyType(TypeOfAny.special_form)
         return expand_type(default, env)
+
+
+def _allows(allowed: tuple[frozenset[str], frozenset[Role]], given: Names) -> bool:
+    """Every name ``given`` may hold is one the annotation allows: one of its literals,
+    one of its roles, or a role derived from one of them (as mypy's subtyping says)."""
+    atoms = given.atoms()
+    if atoms is None:
+        return False
+    literals, roles = atoms
+    return literals <= allowed[0] and all(
+        any(role.fullname == want.fullname or want.fullname in role.lineage for want in allowed[1])
+        for role in roles
+    )
 
 
 #: Both slots hold the same union: each member is checked against each other member.

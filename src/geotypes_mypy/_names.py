@@ -7,11 +7,20 @@ string literals; anything else (plain ``str``, ``Any``, a type variable) is
 annotation: it never causes an error, and ``geo-unchecked`` says where a
 constraint on it is left to run time. A member of a ``str`` enum (``StrEnum``,
 or a ``str`` mixin) is the name of its value, as at run time.
+
+A name typed by a ``typing.NewType`` over ``str`` is a *role*
+(``BaseFrame = NewType("BaseFrame", str)``, third edition): a name known only at
+run time, checked statically by what it stands for. Two names are equal when
+they are the same literal or the same role, different when they are different
+literals or different roles (:func:`verdict`); a role against a literal is
+unknown. A ``NewType`` of a role is a role of its own, unknown against the roles
+it derives from (it may be one of them) and different from every other role.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from enum import Enum
 
 from mypy.nodes import TypeInfo
 from mypy.types import (
@@ -26,6 +35,8 @@ from mypy.types import (
     get_proper_type,
 )
 
+from geotypes.rules import quote, show_role
+
 #: How an unknown name that was a plain ``str`` is typed: the plugin makes these
 #: ``Any`` (a special form, so that ``--disallow-any-expr`` does not count them).
 _FROM_STR = TypeOfAny.special_form
@@ -36,23 +47,91 @@ def unknown_name() -> AnyType:
     return AnyType(_FROM_STR)
 
 
+@dataclass(frozen=True, order=True)
+class Role:
+    """A name typed by a ``NewType`` over ``str``: ``name`` as messages show it, the
+    fully qualified ``fullname`` that identifies it, and the roles it derives from."""
+
+    name: str
+    fullname: str
+    lineage: frozenset[str]  # its own fullname and those of the roles it derives from
+
+    def related(self, other: Role) -> bool:
+        """One derives from the other (or they are one role): they may be equal."""
+        return self.fullname in other.lineage or other.fullname in self.lineage
+
+
+def role_of(info: TypeInfo) -> Role | None:
+    """The role a class is: a ``NewType`` whose base is ``str`` (or another role)."""
+    if not info.is_newtype:
+        return None
+    lineage = [base.fullname for base in info.mro if base.is_newtype]
+    if not any(base.fullname == "builtins.str" for base in info.mro):
+        return None
+    return Role(info.name, info.fullname, frozenset(lineage))
+
+
 @dataclass(frozen=True)
 class Names:
-    """The names a slot may hold: ``values`` if all literal, else ``None``."""
+    """The names a slot may hold: ``values`` if all literal, else ``None``; ``roles``
+    (with ``literals``, the literal members beside them) if every member is a literal
+    or a role and one at least is a role."""
 
     values: frozenset[str] | None
     type: Type
     words: str | None = None  # how messages show an unknown name, if not by its type
+    roles: frozenset[Role] = frozenset()
+    literals: frozenset[str] = frozenset()
 
     @property
     def known(self) -> bool:
         return self.values is not None
 
+    def atoms(self) -> tuple[frozenset[str], frozenset[Role]] | None:
+        """The literal names and the roles the slot may hold, None if unknown."""
+        if self.values is not None:
+            return self.values, frozenset()
+        if self.roles:
+            return self.literals, self.roles
+        return None
+
     def shown(self) -> str:
-        """The names as messages show them: ``"e"`` or ``"e" | "f"``; else the type."""
-        if self.values is None:
+        """The names as messages show them: ``"e"``, ``"e" | "f"``, ``BaseFrame``;
+        else the type."""
+        atoms = self.atoms()
+        if atoms is None:
             return self.words if self.words is not None else _short(self.type)
-        return " | ".join(f'"{value}"' for value in sorted(self.values))
+        literals, roles = atoms
+        return " | ".join(
+            [show_role(role.name) for role in sorted(roles)]
+            + [quote(value) for value in sorted(literals)]
+        )
+
+
+class Verdict(Enum):
+    """What the checker knows of an equality of two names."""
+
+    EQUAL = "equal"
+    DIFFER = "differ"
+    UNKNOWN = "unknown"
+
+
+def verdict(given: Names, expected: Names) -> Verdict:
+    """Different if some pair of members (one from each side: a union must hold one
+    name) are two different literals or two unrelated roles; equal if each side is one
+    and the same literal or role; otherwise unknown (a role against a literal, plain
+    ``str``, ``Any``). Type variables are compared by ``_typevars.names_differ``."""
+    left, right = given.atoms(), expected.atoms()
+    if left is None or right is None:
+        return Verdict.UNKNOWN
+    (left_literals, left_roles), (right_literals, right_roles) = left, right
+    if any(a != b for a in left_literals for b in right_literals):
+        return Verdict.DIFFER
+    if any(not a.related(b) for a in left_roles for b in right_roles):
+        return Verdict.DIFFER
+    if left == right and len(left_literals) + len(left_roles) == 1:
+        return Verdict.EQUAL
+    return Verdict.UNKNOWN
 
 
 def _short(typ: Type) -> str:
@@ -117,28 +196,51 @@ def literal_of(typ: Type) -> ProperType:
 
 
 def names_of(typ: Type) -> Names:
-    """The literal names a slot type allows, or unknown."""
+    """The literal names (or roles) a slot type allows, or unknown."""
     proper = literal_of(typ)
     if isinstance(proper, LiteralType) and isinstance(proper.value, str):
         if proper.is_enum_literal():  # a member of an enum that is not a str
             return Names(None, proper)
         return Names(frozenset((proper.value,)), proper)
+    if isinstance(proper, Instance):
+        role = role_of(proper.type)
+        if role is not None:
+            return Names(None, proper, roles=frozenset((role,)))
+        return Names(None, proper)
     if isinstance(proper, UnionType):
         values: set[str] = set()
+        roles: set[Role] = set()
         for item in proper.items:
-            item_names = names_of(item)
-            if item_names.values is None:
+            atoms = names_of(item).atoms()
+            if atoms is None:
                 return Names(None, proper)
-            values |= item_names.values
+            values |= atoms[0]
+            roles |= atoms[1]
+        if roles:
+            return Names(None, proper, roles=frozenset(roles), literals=frozenset(values))
         return Names(frozenset(values), proper)
     return Names(None, proper)
 
 
 def known_to_differ(given: Names, expected: Names) -> bool:
-    """Both are literal and the equality fails for some member (a union must hold one name)."""
-    if given.values is None or expected.values is None:
-        return False
-    return len(given.values) != 1 or given.values != expected.values
+    """The equality fails for some member: two literals or two roles that differ (a
+    union must hold one name)."""
+    return verdict(given, expected) is Verdict.DIFFER
+
+
+def has_roles(names: Names) -> bool:
+    """The slot's names are literals and roles, at least one a role."""
+    return bool(names.roles)
+
+
+def unknown_side(given: Names, expected: Names) -> Names:
+    """The side of an unknown equality messages name: one whose names are unknown
+    (``str``, ``Any``), else the role (a role against a literal)."""
+    if given.atoms() is None:
+        return given
+    if expected.atoms() is None:
+        return expected
+    return given if given.roles else expected
 
 
 def no_known_names(relation: str, names: Names) -> Names:

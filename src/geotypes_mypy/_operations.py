@@ -67,8 +67,9 @@ from geotypes_mypy._names import (
     literal_of,
     names_of,
     no_known_names,
+    unknown_side,
 )
-from geotypes_mypy._typevars import is_name, name_key, names_differ
+from geotypes_mypy._typevars import name_key, names_differ, unknown
 from geotypes_mypy._withdraw import withdraw
 
 PACKAGE = "geotypes"
@@ -155,7 +156,7 @@ def check_constraints(
         expected = views[constraint.expected[0]].slots[constraint.expected[1]]
         if names_differ(given, expected):  # type variables are names too
             broken.append(Violation(constraint, given, expected))
-        elif not (is_name(given) and is_name(expected)):
+        elif unknown(given, expected):  # a role against a literal too
             unchecked.append(Violation(constraint, given, expected))
     return broken, unchecked
 
@@ -395,7 +396,8 @@ def _name_views(op: Operation, site: CallSite, ctx: MethodContext) -> dict[str, 
                 site.context(param.name),
                 code=NAME_CODE,
             )
-        views[param.name] = View({NAME: names if names.known else Names(None, literal_of(typ))})
+        known = names.known or names.roles
+        views[param.name] = View({NAME: names if known else Names(None, literal_of(typ))})
     return views
 
 
@@ -412,7 +414,7 @@ def _arity_broken(ctx: MethodContext) -> bool:
 
 
 def _unknown_shown(given: Names, expected: Names) -> str:
-    return given.shown() if given.values is None else expected.shown()
+    return unknown_side(given, expected).shown()
 
 
 def _union(types: Sequence[Type]) -> Type:
