@@ -13,6 +13,13 @@ the variable then binds to the next name seen. A constrained type variable
 takes one of its constraints. Names annotated ``str`` or ``Any``, and arguments
 of another kind (mypy reports those), are not checked.
 
+A role (a ``typing.NewType`` over ``str``, third edition: ``BaseFrame``) in a slot
+or as a bare name is checked like a name variable: every slot annotated with one
+role in one call must carry the same string. The runtime never knows which role a
+string stands for, so different roles are not required to differ (the plugin
+refuses a role where another is annotated; the two verdicts then differ only if
+the two roles are configured to the same string, or a role is annotated once).
+
 Relations held one level down (``xs: list[PoseCoord[C, ...]]``, a ``Sequence``,
 ``Iterable``, ``tuple``, set or ``Mapping``) are checked element by element when
 the argument is a collection (a sequence, a set, a mapping); an iterator or a
@@ -31,7 +38,7 @@ import sys
 import types
 import typing
 from collections import abc
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, TypeVar, Union, cast
 
@@ -42,8 +49,17 @@ __all__ = ["checked"]
 
 _F = TypeVar("_F", bound=Callable[..., Any])
 
-#: A slot's annotation: the names it allows, a type variable, or None (not checked).
-_Pattern = frozenset[str] | TypeVar | None
+#: A name variable: a type variable, or a role (a ``NewType`` over ``str``).
+_Variable = TypeVar | typing.NewType
+#: A slot's annotation: the names it allows, a variable, or None (not checked).
+_Pattern = frozenset[str] | _Variable | None
+
+
+def _is_role(annotation: object) -> bool:
+    """A ``typing.NewType`` over ``str`` (or over another role): a role."""
+    while isinstance(annotation, typing.NewType):
+        annotation = annotation.__supertype__
+    return annotation is str
 
 
 @dataclass(frozen=True)
@@ -88,7 +104,7 @@ class _Formal:
 
     name: str
     kind: inspect._ParameterKind
-    variable: TypeVar | None
+    variable: _Variable | None
     relations: tuple[_Relation, ...]
     holders: tuple[_Holder, ...] = ()
 
@@ -116,6 +132,8 @@ def _literal_names(annotation: object) -> frozenset[str] | None:
 def _pattern(annotation: object, variables: frozenset[TypeVar]) -> _Pattern:
     if isinstance(annotation, TypeVar):
         return annotation if annotation in variables else None
+    if isinstance(annotation, typing.NewType) and _is_role(annotation):
+        return annotation  # a role: like a name variable
     return _literal_names(annotation)
 
 
@@ -217,12 +235,16 @@ class _Call:
         self.label = label
         #: the class's type variables the instance bound (a literal of the signature)
         self.fixed = fixed or {}
-        self.bindings: dict[TypeVar, tuple[str | None, rules.CallRef]] = {}
-        self.slots: dict[tuple[TypeVar, str | None], tuple[str, rules.CallRef]] = {}
+        self.bindings: dict[_Variable, tuple[str | None, rules.CallRef]] = {}
+        self.slots: dict[tuple[_Variable, str | None], tuple[str, rules.CallRef]] = {}
 
     def bound(self) -> dict[TypeVar, str]:
         """The names the call bound its type variables to."""
-        return {v: name for v, (name, _) in self.bindings.items() if name is not None}
+        return {
+            v: name
+            for v, (name, _) in self.bindings.items()
+            if name is not None and isinstance(v, TypeVar)
+        }
 
     def fail(self, given: rules.CallRef, expected: rules.CallRef, want: str, got: str) -> None:
         raise SemanticError(
@@ -231,11 +253,11 @@ class _Call:
             operation=self.label,
         )
 
-    def observe(self, variable: TypeVar, name: str, ref: rules.CallRef) -> None:
+    def observe(self, variable: _Variable, name: str, ref: rules.CallRef) -> None:
         """The first name binds the variable, the others must equal it (the first in
         the same slot, if any), as the plugin's ``_Call.observe``; a constrained
         variable takes only a name one of its constraints allows."""
-        if variable.__constraints__:
+        if isinstance(variable, TypeVar) and variable.__constraints__:
             allowed = frozenset().union(*(_constraints(variable) or ()))
             if name not in allowed:
                 self.fail(
@@ -261,7 +283,7 @@ class _Call:
         if isinstance(pattern, TypeVar) and pattern in self.fixed:
             if name != self.fixed[pattern]:
                 self.fail(ref, declared, rules.quote(self.fixed[pattern]), rules.quote(name))
-        elif isinstance(pattern, TypeVar):
+        elif isinstance(pattern, (TypeVar, typing.NewType)):
             self.observe(pattern, name, ref)
         elif pattern is not None and name not in pattern:
             shown = " | ".join(rules.quote(n) for n in sorted(pattern))
@@ -380,7 +402,7 @@ class _Plan:
         instance: object,
         variables: frozenset[TypeVar],
         fixed: dict[TypeVar, str],
-        bound: dict[TypeVar, str],
+        bound: Mapping[_Variable, str] | Mapping[TypeVar, str],
     ) -> None:
         """Store on the instance the names this call bound its class's variables to."""
         new = {v: bound[v] for v in variables if v not in fixed and v in bound}
@@ -399,12 +421,12 @@ class _Plan:
 
     def fits(
         self, arguments: dict[str, object], fixed: dict[TypeVar, str]
-    ) -> dict[TypeVar, str] | None:
+    ) -> dict[_Variable, str] | None:
         """The fast path: every literal allowed and every variable's names all equal (then
         no equality is broken); the names bound, or None to take the slow path."""
         if self.constrained:
             return None  # the slow path checks the constraints
-        env: dict[TypeVar, str] = dict(fixed) if fixed else {}
+        env: dict[_Variable, str] = dict(fixed.items()) if fixed else {}
         for formal in self.formals:
             if formal.name not in arguments or (fixed and formal.variable in fixed):
                 continue
@@ -413,7 +435,7 @@ class _Plan:
                     return None
         return env
 
-    def result_fits(self, env: dict[TypeVar, str], result: object) -> bool:
+    def result_fits(self, env: dict[_Variable, str], result: object) -> bool:
         assert self.result is not None
         return _fits(self.result, result, env)
 
@@ -490,7 +512,7 @@ def _items(formal: _Formal, value: object) -> Iterable[object]:
     return (value,)
 
 
-def _fits(formal: _Formal, value: object, env: dict[TypeVar, str]) -> bool:
+def _fits(formal: _Formal, value: object, env: dict[_Variable, str]) -> bool:
     if formal.variable is not None:
         if isinstance(value, str):
             return env.setdefault(formal.variable, value) == value
@@ -506,7 +528,7 @@ def _fits(formal: _Formal, value: object, env: dict[TypeVar, str]) -> bool:
     return True
 
 
-def _names_fit(relation: _Relation, names: tuple[str, ...], env: dict[TypeVar, str]) -> bool:
+def _names_fit(relation: _Relation, names: tuple[str, ...], env: dict[_Variable, str]) -> bool:
     for pattern, name in zip(relation.patterns, names, strict=True):
         if pattern is None:
             continue
@@ -527,6 +549,8 @@ def _formal(
         if annotation in variables:
             return _Formal(name, kind, annotation, ())
         return None
+    if isinstance(annotation, typing.NewType) and _is_role(annotation):
+        return _Formal(name, kind, annotation, ())  # a bare name typed by a role
     relations = _relations_of(annotation, variables)
     holders = []
     for member in _union_members(annotation):
