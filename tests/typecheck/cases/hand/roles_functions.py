@@ -88,8 +88,9 @@ def correct_helper_keeps_roles() -> None:
     # N: Revealed type is "geotypes.PositionCoord[tests.typecheck.cases.hand.roles_functions.ToolFrame, Any, tests.typecheck.cases.hand.roles_functions.BaseFrame, Any, tests.typecheck.cases.hand.roles_functions.BaseFrame]"
     reveal_type(link(pose))
     position = link(pose)
+    base_in_odom = PositionCoord(BASE, "Base", ODOM, "Odom", BASE, P)
     # N: Revealed type is "geotypes.PositionCoord[tests.typecheck.cases.hand.roles_functions.ToolFrame, Any, tests.typecheck.cases.hand.roles_functions.OdomFrame, Literal['Odom'], tests.typecheck.cases.hand.roles_functions.BaseFrame]"
-    reveal_type(position.compose(PositionCoord(BASE, "Base", ODOM, "Odom", BASE, P)).inverse().inverse())
+    reveal_type(position.compose(base_in_odom).inverse().inverse())
 
 
 def correct_containers_and_joins() -> None:
