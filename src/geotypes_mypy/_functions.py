@@ -558,7 +558,10 @@ def checked_call(plan: Plan, ctx: FunctionContext | MethodContext) -> Type:
     call = _check(_Call(plan, ctx), ctx)
     if call.broken:
         for formal, expr, inverted in _inverses(plan, ctx):
-            if not _check(_Call(plan, ctx, quiet=True), ctx, {id(expr): inverted}).broken:
+            trial = _check(_Call(plan, ctx, quiet=True), ctx, {id(expr): inverted})
+            # (an inverse that only trades broken names for unknown ones, a role against a
+            # literal, is no fit to suggest)
+            if not trial.broken and trial.unknown <= call.unknown:
                 _note(ctx, inverse_hint(plan.label, f"the argument {formal.name!r}"), expr)
     return call.result(ctx.default_return_type)
 
