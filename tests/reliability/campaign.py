@@ -19,11 +19,19 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
-from tests.reliability.programs import Program, RandomChooser, hostile_program, literal_program
+from tests.reliability.programs import (
+    Program,
+    RandomChooser,
+    hostile_program,
+    literal_program,
+    role_program,
+)
 from tests.reliability.runner import Outcome, typecheck, verify
 
 #: One program in this many is hostile (checked for crashes only).
 HOSTILE_EVERY = 5
+#: The index (modulo HOSTILE_EVERY) of the role programs (names from a config, as roles).
+ROLES_AT = 1
 
 
 def program(seed: int, index: int) -> Program:
@@ -31,6 +39,8 @@ def program(seed: int, index: int) -> Program:
     name = f"s{seed}_p{index:05d}"
     if index % HOSTILE_EVERY == HOSTILE_EVERY - 1:
         return hostile_program(name + "_hostile", chooser)
+    if index % HOSTILE_EVERY == ROLES_AT:
+        return role_program(name + "_roles", chooser)
     return literal_program(name, chooser)
 
 

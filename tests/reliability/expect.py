@@ -9,6 +9,7 @@ error codes), which hints accompany them, and the names of the result.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 from tests import oracle
@@ -201,3 +202,155 @@ def helper_hints(row: oracle.Row, names: dict[str, Names], function: str) -> lis
                 f"hint: these operands fit {function} with the inverse of the argument {param!r}"
             )
     return found
+
+
+# --------------------------------------------------------------------------
+# Roles (third edition): names typed by a NewType over str, values from a config.
+# --------------------------------------------------------------------------
+# A role program writes some names as roles (``Role_e = NewType("Role_e", str)``,
+# ``R_e = Role_e(CONFIG["e"])`` with ``CONFIG["e"] == "e"``), always the same name as
+# the same role, distinct strings per role. At run time the strings are compared: the
+# literal verdicts stand. Statically (semantics.md, "Roles"): two roles are compared
+# by role, two literals by name, a role against a literal is unknown (never an error).
+
+#: The tail of a violation: the two names, as the literal oracle quotes them.
+_NAMES_TAIL = re.compile(r'\(expected "(?P<want>[^"]*)", given "(?P<got>[^"]*)"\)$')
+
+
+def role_of(name: str) -> str:
+    """The role a roled name is written with (its NewType)."""
+    return f"Role_{name}"
+
+
+def shown(name: str, roled: frozenset[str]) -> str:
+    """A name as static messages show it: a role by its name, a literal quoted."""
+    return role_of(name) if name in roled else f'"{name}"'
+
+
+def definite(want: str, got: str, roled: frozenset[str]) -> bool:
+    """Statically known to differ: both roles or both literals (a role against a literal
+    is unknown)."""
+    return (want in roled) == (got in roled)
+
+
+def static_message(message: Message, roled: frozenset[str]) -> Message | None:
+    """A literal violation as mypy words it in a role program, None if unknown there."""
+    match = _NAMES_TAIL.search(message.text)
+    if match is None:
+        return message  # no names in it (a kind error, an empty name)
+    want, got = match["want"], match["got"]
+    if not definite(want, got, roled):
+        return None
+    tail = f"(expected {shown(want, roled)}, given {shown(got, roled)})"
+    return Message(message.code, message.text[: match.start()] + tail)
+
+
+def static_messages(messages: list[Message], roled: frozenset[str]) -> list[Message]:
+    found = [static_message(m, roled) for m in messages]
+    return [m for m in found if m is not None]
+
+
+def role_violations(
+    row: oracle.Row, names: dict[str, Names], roled: frozenset[str]
+) -> list[Message]:
+    """The diagnostics mypy prints for an operation in a role program: the broken shared
+    constraints known statically, then the form error if no form can fit statically."""
+    shared = [
+        Message(v.code, v.message(label(row)))
+        for v in make_cases._violations(row, names)
+        if isinstance(v, make_cases.oracle.Expected)
+    ]
+    found = static_messages(shared, roled)
+    form = role_form_error(row, names, roled)
+    if form is not None:
+        found.append(form)
+    return found
+
+
+def role_hints(row: oracle.Row, names: dict[str, Names], roled: frozenset[str]) -> list[str]:
+    """mypy's notes in a role program: the literal suggestions, given when a shared
+    constraint is statically broken (the fits it suggests compare names alike)."""
+    shared = [
+        v for v in make_cases._violations(row, names) if isinstance(v, make_cases.oracle.Expected)
+    ]
+    if not any(definite(v.expected_name, v.given_name, roled) for v in shared):
+        return []
+    return make_cases._suggestions(row, names)
+
+
+def role_form_error(
+    row: oracle.Row, names: dict[str, Names], roled: frozenset[str]
+) -> Message | None:
+    """``integrate`` in a role program: no form fits statically only if every form has a
+    constraint known to be broken; the message shows roles by name."""
+    if not row.forms:
+        return None
+    kinds_of = kinds(row)
+
+    def name(ref: tuple[str, str]) -> str:
+        return names[ref[0]][oracle.SLOTS[kinds_of[ref[0]]].index(ref[1])]
+
+    _, own = oracle.form_constraints(row)
+    broken = [[c for c in form if name(c[0]) != name(c[1])] for form in own]
+    known = [[c for c in form if definite(name(c[1]), name(c[0]), roled)] for form in broken]
+    if any(not k for k in known):
+        return None  # a form fits, or only unknown names keep it possible
+    described = []
+    for (form, _), form_own in zip(row.forms, own, strict=True):
+        wanted = ", ".join(f"{oracle.WORDS[g[1]]} {shown(name(e), roled)}" for g, e in form_own)
+        described.append(f"a {form} ({wanted})")
+    given_refs: list[tuple[str, str]] = []
+    for form_own in own:
+        given_refs += [g for g, _ in form_own if g not in given_refs]
+    operand = given_refs[0][0]
+    given = ", ".join(f"{oracle.WORDS[g[1]]} {shown(name(g), roled)}" for g in given_refs)
+    nearest = min(range(len(own)), key=lambda i: len(known[i]))
+    (_, g_slot), (_, e_slot) = known[nearest][0]
+    text = (
+        f"{label(row)}: the {oracle._roles(row)[operand]} must be "
+        f"{', '.join(described[:-1])} or {described[-1]}; given {given}"
+    )
+    return Message(oracle.code_of(g_slot, e_slot), text)
+
+
+def role_helper_hints(
+    row: oracle.Row, names: dict[str, Names], function: str, roled: frozenset[str]
+) -> list[str]:
+    """A helper's hints in a role program: an inverse fits when nothing statically
+    broken remains and it adds no unknown equality (a role against a literal), as the
+    plugin counts them."""
+
+    def verdicts(trial: dict[str, Names]) -> tuple[int, int]:
+        """(statically broken, unknown) equalities of the call."""
+        found = helper_violations(row, trial, function)
+        known = static_messages(found, roled)
+        return len(known), len(found) - len(known)
+
+    broken, unknown = verdicts(names)
+    if not broken:
+        return []
+    found = []
+    operands = (["self"] if row.subject is not None else []) + [n for n, _ in row.args]
+    kinds_of = kinds(row)
+    for operand in operands:
+        inverted = _inverse(kinds_of[operand], names[operand])
+        if inverted is None:
+            continue
+        trial_broken, trial_unknown = verdicts({**names, operand: inverted})
+        if not trial_broken and trial_unknown <= unknown:
+            param = "subject" if operand == "self" else operand
+            found.append(
+                f"hint: these operands fit {function} with the inverse of the argument {param!r}"
+            )
+    return found
+
+
+def role_type(text: str, roled: frozenset[str], module: str | None) -> str:
+    """A literal type's text (``Literal['e']``) with each roled name as its role (the
+    module's ``Role_e``; unqualified in an annotation)."""
+    prefix = f"{module}." if module else ""
+    return re.sub(
+        r"Literal\['([^']*)'\]",
+        lambda m: f"{prefix}{role_of(m[1])}" if m[1] in roled else m[0],
+        text,
+    )

@@ -80,6 +80,10 @@ class Line:
     #: not the plugin
     loose: bool = False
     reveal: str | None = None
+    #: the runtime's notes, where they differ from mypy's (a role program)
+    runtime_notes: list[str] | None = None
+    #: mypy cannot know the verdict (a role against a literal): the runtime raises alone
+    unknown: bool = False
 
 
 @dataclass
@@ -174,6 +178,18 @@ class Builder:
             return constant
         return repr(name)
 
+    def name_argument(self, name: str) -> str:
+        """A name given to a name parameter (``as_point_of(body)``)."""
+        return repr(name)
+
+    def name_type(self, name: str) -> str:
+        """A name as a type argument (a subclass fixing it)."""
+        return f'Literal["{name}"]'
+
+    def annotation(self, kind: str, names: Names) -> str:
+        """The annotation of a variable holding ``kind`` with ``names``."""
+        return expect.revealed(kind, names).replace("geotypes.", "")
+
     def construct_expr(self, kind: str, names: Names) -> tuple[str, str]:
         """An expression building ``kind`` with ``names``; and the class name shown."""
         subclass = self.subclasses.get(kind)
@@ -201,7 +217,7 @@ class Builder:
         ref = self.fresh()
         expr, shown = self.construct_expr(kind, names)
         if shown == kind and self.c.chance(10):  # (a subclass would be shown as its base)
-            annotation = expect.revealed(kind, names).replace("geotypes.", "")
+            annotation = self.annotation(kind, names)
             self.emit(f"{ref}: {annotation} = {expr}")
         else:
             self.emit(f"{ref} = {expr}")
@@ -214,7 +230,7 @@ class Builder:
         if kind in self.subclasses or not self.c.chance(30):
             return
         cls = f"My{kind}"
-        params = ", ".join(f'Literal["{n}"]' for n in names)
+        params = ", ".join(self.name_type(n) for n in names)
         self.emit("")
         self.emit(f"class {cls}({kind}[{params}]):")
         self.emit('    """A user subclass with fixed names."""')
@@ -310,7 +326,7 @@ class LiteralProgram(Builder):
         refs = {o: v.ref for o, v in chosen.items()}
         for param, _ in row.names:  # a name argument: a literal body name
             names[param] = (self.c.choice(POOLS["body"]),)
-            refs[param] = f'"{names[param][0]}"'
+            refs[param] = self.name_argument(names[param][0])
         line = Line()
         shape = self.c.choice(
             ("method", "method", "keyword", "unbound", "stored", "function", "helper")
@@ -534,6 +550,98 @@ def helper_name(row: oracle.Row, nested: bool = False) -> str:
 
 def literal_program(name: str, chooser: Chooser, steps: int = 12) -> Program:
     builder = LiteralProgram(name, chooser)
+    for _ in range(steps):
+        if chooser.chance(8):
+            builder.broken_construction()
+        else:
+            builder.operation()
+    return builder.finish()
+
+
+# --------------------------------------------------------------------------
+# Role programs (third edition): some names are roles, their strings from a config.
+# --------------------------------------------------------------------------
+
+
+class RoleProgram(LiteralProgram):
+    """A literal program in which some names are roles: ``Role_e = NewType("Role_e",
+    str)``, ``R_e = Role_e(CONFIG["e"])``, one role per name and always that role,
+    distinct strings per role (``CONFIG["e"] == "e"``). At run time the strings are
+    compared, so the literal verdicts stand; mypy compares roles by role and literals
+    by name, and leaves a role against a literal to the runtime (``expect.role_*``)."""
+
+    def __init__(self, name: str, chooser: Chooser) -> None:
+        super().__init__(name, chooser)
+        roled = [n for n in ALL_NAMES if chooser.chance(50)]
+        self.roled = frozenset(roled or [chooser.choice(ALL_NAMES)])
+        self.emit("from typing import NewType")
+        self.emit("")
+        config = ", ".join(f"{n!r}: {n!r}" for n in sorted(self.roled))
+        self.emit(f"CONFIG: dict[str, str] = {{{config}}}")
+        for n in sorted(self.roled):
+            role = expect.role_of(n)
+            self.emit(f'{role} = NewType("{role}", str)')
+            self.emit(f"R_{n} = {role}(CONFIG[{n!r}])")
+        self.emit("")
+
+    def name_expr(self, name: str) -> str:
+        return f"R_{name}" if name in self.roled else super().name_expr(name)
+
+    def name_argument(self, name: str) -> str:
+        return f"R_{name}" if name in self.roled else super().name_argument(name)
+
+    def name_type(self, name: str) -> str:
+        return expect.role_of(name) if name in self.roled else super().name_type(name)
+
+    def annotation(self, kind: str, names: Names) -> str:
+        return expect.role_type(super().annotation(kind, names), self.roled, None)
+
+    def call(
+        self,
+        row: oracle.Row,
+        refs: dict[str, str],
+        line: Line,
+        names: dict[str, Names],
+        shape: str,
+    ) -> None:
+        literal_notes = list(line.notes)
+        before = set(self.lines)
+        super().call(row, refs, line, names, shape)
+        if not line.loose and not any(m.code == "geo-kind" for m in line.static):
+            # (a stored bound method is mypy's own check: a role is not a literal there)
+            if shape in ("helper", "nested"):
+                function = helper_name(row, shape == "nested")
+                line.static = expect.static_messages(line.static, self.roled)
+                line.notes = (
+                    []
+                    if shape == "nested"
+                    else expect.role_helper_hints(row, names, function, self.roled)
+                )
+            else:
+                line.static = expect.role_violations(row, names, self.roled)
+                line.notes = expect.role_hints(row, names, self.roled)
+            line.runtime_notes = literal_notes
+            line.unknown = bool(line.runtime) and not line.static
+        self._roles_revealed(before)
+
+    def broken_construction(self) -> None:
+        before = set(self.lines)
+        super().broken_construction()
+        for number in set(self.lines) - before:
+            line = self.lines[number]
+            line.static = expect.static_messages(line.static, self.roled)
+            line.unknown = bool(line.runtime) and not line.static
+
+    def _roles_revealed(self, before: set[int]) -> None:
+        for number in set(self.lines) - before:
+            line = self.lines[number]
+            if line.reveal is not None:
+                line.reveal = expect.role_type(line.reveal, self.roled, self.name)
+
+
+def role_program(name: str, chooser: Chooser, steps: int = 12) -> Program:
+    """A role program (see :class:`RoleProgram`), steps as a literal program's."""
+    builder = RoleProgram(name, chooser)
     for _ in range(steps):
         if chooser.chance(8):
             builder.broken_construction()

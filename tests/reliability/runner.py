@@ -191,9 +191,16 @@ def _runtime_disagreements(
                 f"line {number}: the runtime raised [{code}] {message!r}; "
                 f"the oracle expects one of {sorted(allowed)}"
             )
-        elif not line.loose and sys.version_info >= (3, 11) and sorted(notes) != sorted(line.notes):
+        elif (
+            not line.loose
+            and sys.version_info >= (3, 11)
+            and sorted(notes)
+            != sorted(
+                want_notes := line.notes if line.runtime_notes is None else line.runtime_notes
+            )
+        ):
             problems.append(
-                f"line {number}: runtime notes {sorted(notes)}, oracle notes {sorted(line.notes)}"
+                f"line {number}: runtime notes {sorted(notes)}, oracle notes {sorted(want_notes)}"
             )
     for var, (kind, names) in program.results.items():
         value = namespace.get(var)
@@ -209,9 +216,11 @@ def _runtime_disagreements(
 def _flagged_lines_agree(
     program: Program, got: list[Diagnostic], failures: list[Failure]
 ) -> list[str]:
-    """The headline law, stated without the oracle: mypy flags exactly the raising lines."""
+    """The headline law, stated without the oracle: mypy flags exactly the raising lines
+    (but those whose verdict mypy cannot know: a role against a literal)."""
     flagged = {d.line for d in got if d.severity == "error"}
-    raising = {f[0] for f in failures}
+    unknown = {number for number, line in program.lines.items() if line.unknown}
+    raising = {f[0] for f in failures} - unknown
     if flagged == raising:
         return []
     return [

@@ -68,3 +68,16 @@ def test_campaign_hypothesis(tmp_path_factory: pytest.TempPathFactory, data: st.
         outcome = check_batch(programs, Path(scratch) / "programs", base / "hypothesis-cache")
     assert not outcome.crashes, _report(outcome)
     assert not outcome.disagreements, _report(outcome)
+
+
+def test_role_programs_exercise_roles() -> None:
+    """The role programs (one in five of the campaign) hold what they are for: errors
+    between two roles, named by role; lines only the runtime can judge (a role against
+    a literal); and correct calls whose operands are roles."""
+    from tests.reliability.programs import RandomChooser, role_program
+
+    programs = [role_program(f"r{i}", RandomChooser(i)) for i in range(40)]
+    lines = [line for program in programs for line in program.lines.values()]
+    assert any("given Role_" in m.text for line in lines for m in line.static)
+    assert any(line.unknown for line in lines)
+    assert all("R_" in program.source and "NewType" in program.source for program in programs)
