@@ -1,6 +1,6 @@
 """How much the geotypes plugin adds to mypy's time: one large module, a project, the daemon.
 
-Three workloads, each checked by mypy (strict) with and without the plugin, in
+Four workloads, each checked by mypy (strict) with and without the plugin, in
 the same run, alternately, from config files in a scratch directory (the
 project's configuration plays no part):
 
@@ -8,6 +8,9 @@ project's configuration plays no part):
   compositions, changes of point, reference point and coordinate frame,
   transforms and inverses over positions, orientations, poses, twists and
   wrenches, each result the subject (or argument) of later calls.
+- **roles**: the same module written in roles (third edition): every name a
+  ``NewType`` over ``str`` whose value comes from a configuration dict, as a
+  node's frame ids from its parameters.
 - **project**: a generated package of tens of modules (about 20,000 lines):
   user functions annotated with relation types (literal names) whose bodies
   are chains of operations, helpers generic over names (type variables) and
@@ -119,6 +122,7 @@ class _Function:
     values: list[tuple[str, str, Names]] = field(default_factory=list)  # var, kind, names
     heads: dict[str, tuple[str, Names]] = field(default_factory=dict)
     count: int = 0
+    roles: bool = False
 
     def _var(self) -> str:
         self.count += 1
@@ -135,8 +139,12 @@ class _Function:
             names[pinned] = names[source]
             if spec.get(pinned, names[source]) != names[source]:
                 raise ValueError("unsatisfiable pinned frame")
-        args = ", ".join(f'"{names[slot]}"' for slot in relation.slots)
+        args = ", ".join(self.name(names[slot]) for slot in relation.slots)
         return f"{kind}({args}, {NUMBERS[kind]})", names
+
+    def name(self, name: str) -> str:
+        """A name in a constructor call: a literal, or (``roles``) the role's value."""
+        return f"R_{name}" if self.roles else f'"{name}"'
 
     def find(self, kind: str, spec: Names) -> tuple[str, Names]:
         """The latest earlier result of ``kind`` that fits ``spec``, else a constructor call."""
@@ -186,8 +194,25 @@ class _Function:
         self.heads[op.result.kind] = (var, names)
 
 
-def generate(operations: int, seed: int = 2013) -> str:
-    """The source of a module with ``operations`` chained, semantically correct calls."""
+def _role_names() -> list[str]:
+    """Every name the module generator draws (see ``_fresh_name``)."""
+    return [f"{prefix}{i}" for prefix in ("B", "p", "f") for i in range(POOL)]
+
+
+def _role_definitions() -> list[str]:
+    """One role per name (``Role_p0 = NewType("Role_p0", str)``), its value from a
+    configuration dict as a node reads its frame ids."""
+    config = ", ".join(f'"{name}": "{name}"' for name in _role_names())
+    out = ["", f"CONFIG: dict[str, str] = {{{config}}}"]
+    for name in _role_names():
+        out.append(f'Role_{name} = NewType("Role_{name}", str)')
+        out.append(f'R_{name} = Role_{name}(CONFIG["{name}"])')
+    return out
+
+
+def generate(operations: int, seed: int = 2013, roles: bool = False) -> str:
+    """The source of a module with ``operations`` chained, semantically correct calls
+    (``roles``: every name a role)."""
     rng = random.Random(seed)
     population = [(owner, method, driver) for owner, method, driver, _ in MIX]
     weights = [weight for *_, weight in MIX]
@@ -204,9 +229,12 @@ def generate(operations: int, seed: int = 2013) -> str:
         "I4 = np.eye(4)",
         "",
     ]
+    if roles:
+        out[2:2] = ["from typing import NewType", ""]
+        out += _role_definitions()
     functions = []
     for index in range(0, operations, OPS_PER_FUNCTION):
-        function = _Function(rng)
+        function = _Function(rng, roles=roles)
         for _ in range(min(OPS_PER_FUNCTION, operations - index)):
             function.operation(*rng.choices(population, weights)[0])
         name = f"chain_{index // OPS_PER_FUNCTION}"
@@ -748,7 +776,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--modules", type=int, default=40, help="in the project")
     parser.add_argument("--repeat", type=int, default=5, help="runs per variant (median)")
     parser.add_argument(
-        "--only", choices=("module", "project", "daemon"), action="append", help="workloads"
+        "--only",
+        choices=("module", "roles", "project", "daemon"),
+        action="append",
+        help="workloads",
     )
     parser.add_argument(
         "--profile",
@@ -759,7 +790,7 @@ def main(argv: list[str] | None = None) -> None:
     )
     parser.add_argument("--keep", type=Path, help="also write the generated code here")
     args = parser.parse_args(argv)
-    only = set(args.only or ("module", "project", "daemon"))
+    only = set(args.only or ("module", "roles", "project", "daemon"))
 
     source = generate(args.operations)
     files = generate_project(args.modules)
@@ -775,11 +806,15 @@ def main(argv: list[str] | None = None) -> None:
         scratch = Scratch(Path(root))
         module = scratch.root / "chained.py"
         module.write_text(source)
+        roled = scratch.root / "roles.py"
+        roled.write_text(generate(args.operations, roles=True))
         with redirect_stdout(io.StringIO()):
             runpy.run_path(str(module), run_name="__main__")  # raises if any call is wrong
+            runpy.run_path(str(roled), run_name="__main__")
         project = _write_project(scratch.root, files)
         if args.profile:
-            profile(scratch, project if "project" in only else module, args.profile)
+            target = project if "project" in only else roled if "roles" in only else module
+            profile(scratch, target, args.profile)
             return
         if "module" in only:
             empty = scratch.root / "empty.py"
@@ -789,6 +824,13 @@ def main(argv: list[str] | None = None) -> None:
                 (
                     f"{args.operations} chained operations, cold",
                     measure(scratch, module, args.repeat),
+                )
+            )
+        if "roles" in only:
+            rows.append(
+                (
+                    f"{args.operations} chained operations in roles, cold",
+                    measure(scratch, roled, args.repeat),
                 )
             )
         label = f"project: {len(files)} modules, {lines} lines"
