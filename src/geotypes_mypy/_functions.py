@@ -377,6 +377,9 @@ class _Call:
     broken: int = 0
     #: equalities left to run time (a name not known statically)
     unknown: int = 0
+    #: the names given in slots annotated with a role, by role (as a name variable's)
+    roles: dict[str, _Bound] = field(default_factory=dict)
+    role_slots: dict[tuple[str, str | None], _Bound] = field(default_factory=dict)
 
     def fail(self, message: str, context: Context, code: str) -> None:
         if message not in self.reported:
@@ -463,10 +466,31 @@ class _Call:
         allowed = expected.atoms()
         if allowed is not None:
             if _allows(allowed, given):
+                self.role_slot(expected, given, ref, at)
                 return  # a name the annotation allows
         elif variable_of(expected) is None:
             return  # str, Any: the annotation says nothing
         self.compare(given, ref, expected, ref._replace(role="parameter"), at)
+        if unknown(given, expected):  # a literal or str where a role is annotated
+            self.role_slot(expected, given, ref, at)
+
+    def role_slot(self, expected: Names, given: Names, ref: CallRef, at: Context) -> None:
+        """A slot annotated with one role is also a name variable, as ``@geotypes.checked``
+        sees it: the names given in the slots of one role must be equal (the first one in
+        the same slot, if any), so two different literals there are refused statically
+        too, in the runtime's words."""
+        if len(expected.roles) != 1 or expected.literals:
+            return
+        key = next(iter(expected.roles)).fullname
+        same_slot = self.role_slots.setdefault((key, ref[2]), _Bound(given, ref))
+        first = self.roles.get(key)
+        if first is None or not is_name(first.names):
+            self.roles[key] = _Bound(given, ref)
+            if first is None:
+                return
+        reference = same_slot if same_slot.ref != ref and is_name(same_slot.names) else first
+        if names_differ(given, reference.names):
+            self.compare(given, ref, reference.names, reference.ref, at)
 
     def argument(self, formal: Formal, actual: Type, at: Expression) -> None:
         name = formal.name

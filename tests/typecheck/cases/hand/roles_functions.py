@@ -11,7 +11,9 @@ that agrees (covariant names), and make different roles ``str``.
 one role carries one string in a call. It cannot know which role a string stands
 for, so a pose in the odometry frame given where the base frame is annotated passes
 at run time unless another slot of the call shows the base frame's string; the
-``static_*`` functions are therefore type-checked only.
+``static_*`` functions are therefore type-checked only. The plugin also reads the slots
+of one role as one name variable, so two different literals given there are refused
+statically in the runtime's words (``broken_*``).
 
 A ``NewType`` of a role (``MobileBase = NewType("MobileBase", BaseFrame)``) is a role
 of its own: where its base role is annotated it is accepted (it is one, as mypy's
@@ -117,11 +119,18 @@ def correct_derived_role() -> None:
     a.compose(PositionCoord("f", "D", "g", "E", MOBILE, P))
 
 
-def runtime_one_role_two_strings() -> None:
-    # literals where roles are annotated: unknown statically; at run time the two
-    # slots annotated BaseFrame carry different strings
+def broken_one_role_two_literals() -> None:
+    # literals where roles are annotated: each unknown against the role, but the slots
+    # of one role are one name, and these two literals differ (the runtime's words)
     pose = PoseCoord("tool0", "tool0", "Tool", "base_link", "base_link", "Base", "base_link", T)
+    # E[geo-coord-frame]: publish_both: the coordinate frame of argument 'twist' must equal the coordinate frame of argument 'pose' (expected "base_link", given "odom")
     publish_both(pose, TwistCoord("tool0", "Tool", "Base", "odom", [0.0] * 6))
+
+
+def runtime_one_role_two_strings(odom: str = "odom") -> None:
+    # a str where a role is annotated: unknown statically, the strings differ at run time
+    pose = PoseCoord("tool0", "tool0", "Tool", "base_link", "base_link", "Base", "base_link", T)
+    publish_both(pose, TwistCoord("tool0", "Tool", "Base", odom, [0.0] * 6))
 
 
 def static_different_role_refused() -> None:
