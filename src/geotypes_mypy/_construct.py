@@ -66,17 +66,18 @@ from geotypes.rules import (
 from geotypes_mypy._arguments import by_parameter, has_splat
 from geotypes_mypy._codes import ERROR_CODES, NAME, UNCHECKED
 from geotypes_mypy._names import (
-    Verdict,
     from_error,
+    is_str_enum,
+    is_str_literal,
     known_to_differ,
     literal_of,
     names_of,
     role_of,
     unknown_name,
     unknown_side,
-    verdict,
 )
 from geotypes_mypy._operations import PACKAGE
+from geotypes_mypy._typevars import names_differ, unknown
 
 #: The class fixes a name (``class AB(PositionCoord[Lit["a"], ...])``) and the call gives another.
 FIXED_BY_CLASS = "{cls}: the {slot} is fixed by the class to {want} (given {got})"
@@ -86,7 +87,11 @@ def _slot_type(typ: Type) -> Type | None:
     """The type a name argument gives its slot, or None if it is not a name."""
     proper = literal_of(typ)
     if isinstance(proper, LiteralType) and isinstance(proper.value, str):
-        return None if proper.is_enum_literal() else proper  # an enum that is not a str
+        if proper.is_enum_literal() and is_str_enum(proper.fallback.type):
+            return unknown_name()  # a str enum's member whose value mypy cannot tell
+        if proper.is_enum_literal() or not is_str_literal(proper):
+            return None  # an enum that is not a str, or a bytes literal
+        return proper
     if isinstance(proper, UnionType):
         if names_of(proper).atoms() is not None:  # literals (and roles)
             return UnionType.make_union([literal_of(item) for item in proper.items])
@@ -166,7 +171,7 @@ def _check_pinned(
     given_names = names_of(args[slots.index(constraint.given[1])])
     expected_names = names_of(args[slots.index(constraint.expected[1])])
     context: Context = exprs.get(constraint.given[1], ctx.context)
-    if known_to_differ(given_names, expected_names):
+    if names_differ(given_names, expected_names):  # type variables are names too
         ctx.api.fail(
             format_violation(
                 None, relation.name, constraint, expected_names.shown(), given_names.shown()
@@ -174,7 +179,7 @@ def _check_pinned(
             context,
             code=ERROR_CODES[constraint.family],
         )
-    elif verdict(given_names, expected_names) is Verdict.UNKNOWN and not (
+    elif unknown(given_names, expected_names) and not (  # a role against a literal too
         from_error(given_names) or from_error(expected_names)
     ):
         side = unknown_side(given_names, expected_names)
