@@ -59,6 +59,7 @@ from geotypes_mypy._operations import (
     super_call,
 )
 from geotypes_mypy._partial import PARTIAL, partial_hook
+from geotypes_mypy._robots import graph_method, reader_hook, robot_hook
 from geotypes_mypy._stored import is_super_call, stored_operation
 from geotypes_mypy._variance import covariant_names
 
@@ -232,6 +233,9 @@ class GeotypesPlugin(Plugin):
         relation = self._constructed_relation(fullname)
         if relation is None:
             hook = self.user_functions.result_hook(fullname)
+            reader = reader_hook(fullname, hook)  # ROS readers: frames and names mixed
+            if reader is not None:
+                return _guarded(reader, _default_return, fullname.rpartition(".")[2])
             if hook is None and self._is_variable(fullname):  # maybe a stored operation
                 return self._stored_hook
             return hook
@@ -310,6 +314,7 @@ class GeotypesPlugin(Plugin):
     def get_method_signature_hook(
         self, fullname: str
     ) -> Callable[[MethodSigContext], CallableType] | None:
+        fullname = graph_method(fullname)  # a robot graph's queries are the graph's
         query = graph_query_signature(fullname)
         if query is not None:  # RelationGraph.pose(frame, ref) and the other queries
             return _guarded(query, _default_signature, fullname.rpartition(".")[2])
@@ -338,6 +343,13 @@ class GeotypesPlugin(Plugin):
         return _guarded(functools.partial(loosen_class_attribute, op), _default_attribute, op.label)
 
     def get_method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
+        hook = self._method_hook(graph_method(fullname))
+        robot = robot_hook(fullname, hook)  # typed robots: links checked first (_robots)
+        if robot is not None:
+            return _guarded(robot, _default_return, fullname.rpartition(".")[2])
+        return hook
+
+    def _method_hook(self, fullname: str) -> Callable[[MethodContext], Type] | None:
         if " of " in fullname:  # a class method called on its class: "method of Class"
             return self._class_method_hook(*fullname.split(" of ", 1))
         query = graph_query(fullname)
