@@ -4,7 +4,8 @@
 ``PositionCoord[Literal["e"], Literal["C"], Literal["f"], Literal["D"], Literal["r"]]``
 without annotations. String literals, ``Final`` constants and members of ``str``
 enums give literals; a plain ``str`` gives ``Any`` in its slot (an unknown name,
-compatible with every annotation); ``Any`` and type variables stay as they are.
+compatible with every annotation); ``Any``, type variables and roles (a ``NewType``
+over ``str``: ``BaseFrame(param)``) stay as they are.
 Splatted names (``PoseCoord(*pose.names, numbers)``) are spread over the slots.
 
 Checked here: the pinned coordinate frame of orientations and poses, empty names
@@ -71,10 +72,12 @@ from geotypes_mypy._names import (
     known_to_differ,
     literal_of,
     names_of,
+    role_of,
     unknown_name,
+    unknown_side,
 )
 from geotypes_mypy._operations import PACKAGE
-from geotypes_mypy._typevars import is_name, names_differ
+from geotypes_mypy._typevars import names_differ, unknown
 
 #: The class fixes a name (``class AB(PositionCoord[Lit["a"], ...])``) and the call gives another.
 FIXED_BY_CLASS = "{cls}: the {slot} is fixed by the class to {want} (given {got})"
@@ -90,11 +93,13 @@ def _slot_type(typ: Type) -> Type | None:
             return None  # an enum that is not a str, or a bytes literal
         return proper
     if isinstance(proper, UnionType):
-        if names_of(proper).known:
+        if names_of(proper).atoms() is not None:  # literals (and roles)
             return UnionType.make_union([literal_of(item) for item in proper.items])
         return unknown_name()
     if isinstance(proper, (AnyType, TypeVarType)):
         return proper  # kept: Any, and the type variables of generic helpers
+    if isinstance(proper, Instance) and role_of(proper.type) is not None:
+        return proper  # a role: checked by what it stands for
     if isinstance(proper, Instance) and any(b.fullname == "builtins.str" for b in proper.type.mro):
         return unknown_name()  # a plain str: left to the runtime
     return None
@@ -174,12 +179,12 @@ def _check_pinned(
             context,
             code=ERROR_CODES[constraint.family],
         )
-    elif not (is_name(given_names) and is_name(expected_names)) and not (
+    elif unknown(given_names, expected_names) and not (  # a role against a literal too
         from_error(given_names) or from_error(expected_names)
     ):
-        unknown = given_names if not given_names.known else expected_names
+        side = unknown_side(given_names, expected_names)
         ctx.api.fail(
-            format_unchecked(None, relation.name, constraint, unknown.shown()),
+            format_unchecked(None, relation.name, constraint, side.shown()),
             context,
             code=UNCHECKED,
         )
