@@ -1416,6 +1416,14 @@ def quote(name: str) -> str:
     return f'"{name}"'
 
 
+def show_role(role: str) -> str:
+    """How a role appears in messages (third edition: a name typed by a ``NewType`` over
+    ``str``, known statically only by what it stands for): by its name, unquoted, as the
+    annotation spells it (``expected BaseFrame, given OdomFrame``). The runtime never
+    sees a role (its value is a ``str``), so it shows the strings, by :func:`quote`."""
+    return role
+
+
 def one_of(names: frozenset[str]) -> str:
     """The names a constrained type variable allows, as messages show them."""
     return "one of " + ", ".join(quote(name) for name in sorted(names))
@@ -1509,6 +1517,19 @@ GRAPH_COINCIDENT_HINT: Final = (
 def format_graph(code: str, **fields: str) -> str:
     """The message of a RelationGraph refusal ``code`` from its template."""
     return GRAPH_MESSAGES[code].format(**fields)
+
+
+#: The refusal of a graph record that is not ``to_dict``'s data (``RelationGraph.from_dict``,
+#: before the graph is built: not a refusal of the graph itself).
+GRAPH_RECORD_CODE: Final = Code(
+    "geo-graph-record", "a record given to from_dict is not what to_dict writes"
+)
+GRAPH_RECORD_MESSAGE: Final = "{operation}: {where}: {field} must be {expected}, given {given}{why}"
+
+
+def format_graph_record(**fields: str) -> str:
+    """The message of a refused graph record: the item, the field, expected and given."""
+    return GRAPH_RECORD_MESSAGE.format(**fields)
 
 
 # --------------------------------------------------------------------------

@@ -46,6 +46,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from geotypes import Frame, PoseCoord, SemanticError, TwistCoord, WrenchCoord, checked
+from geotypes.ros import _checks
 
 # The classes' constructors and representation methods are generated from the rules
 # table at import time; their typed interface is the stub package, which this module's
@@ -173,10 +174,12 @@ def _name_of(kind: str, what: str, value: object) -> str | None:
 
 def stamp_of(msg: Any) -> int:
     """The message's ``header.stamp`` in integer nanoseconds."""
-    stamp = msg.header.stamp
-    if hasattr(stamp, "secs"):  # rospy / genpy (ROS 1)
-        return int(stamp.secs) * _NS + int(stamp.nsecs)
-    return int(stamp.sec) * _NS + int(stamp.nanosec)
+    return _checks.stamp(_kind(msg), msg)
+
+
+def _kind(msg: Any) -> str:
+    """The message's type name for errors: ``TransformStamped`` (rosbags' or rclpy's)."""
+    return str(getattr(type(msg), "__msgtype__", type(msg).__name__)).rsplit("/", 1)[-1]
 
 
 def _vector(v: Any) -> list[float]:
@@ -214,6 +217,7 @@ def from_transform_stamped(
     ``parent`` / ``child``, when given, are the frames (or names) the caller expects:
     a message naming others is an error, and the names are typed as given.
     """
+    _checks.transform_stamped(msg)
     kind = "TransformStamped"
     parent = _frame(kind, msg.header.frame_id, "header.frame_id", _name_of(kind, "parent", parent))
     child = _frame(kind, msg.child_frame_id, "child_frame_id", _name_of(kind, "child", child))
@@ -227,6 +231,7 @@ def from_pose_stamped(
     msg: Any, *, child: str | Frame[Any, Any], parent: str | Frame[Any, Any] | None = None
 ) -> PoseCoord:
     """The pose of frame ``child`` (the caller's) w.r.t. ``header.frame_id``, in it."""
+    _checks.pose_stamped(msg)
     kind = "PoseStamped"
     parent = _frame(kind, msg.header.frame_id, "header.frame_id", _name_of(kind, "parent", parent))
     child = _frame(kind, _name_of(kind, "child", child), "child")
@@ -246,6 +251,7 @@ def from_odometry(
     base_link); the twist is at the child's origin. ``parent`` / ``child``, when
     given (frames or names), are checked against the message.
     """
+    _checks.odometry(msg)
     kind = "Odometry"
     parent = _frame(kind, msg.header.frame_id, "header.frame_id", _name_of(kind, "parent", parent))
     child = _frame(kind, msg.child_frame_id, "child_frame_id", _name_of(kind, "child", child))
@@ -277,6 +283,7 @@ def from_twist_stamped(
     At the origin of ``header.frame_id`` unless ``point`` names another point;
     ``frame``, when given, is checked against ``header.frame_id``.
     """
+    _checks.twist_stamped(msg)
     expected = _name_of("TwistStamped", "frame", frame)
     frame = _frame("TwistStamped", msg.header.frame_id, "header.frame_id", expected)
     twist = msg.twist
@@ -305,6 +312,7 @@ def from_wrench_stamped(
     sensor's measuring frame) unless ``point`` names another point; ``frame``,
     when given, is checked against ``header.frame_id``.
     """
+    _checks.wrench_stamped(msg)
     expected = _name_of("WrenchStamped", "frame", frame)
     frame = _frame("WrenchStamped", msg.header.frame_id, "header.frame_id", expected)
     wrench = msg.wrench
