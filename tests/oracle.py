@@ -14,6 +14,7 @@ answers: which calls are correct, which constraint a changed name breaks
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 SLOTS: dict[str, tuple[str, ...]] = {
     "Position": ("point", "body", "ref_point", "ref_body"),
@@ -32,6 +33,12 @@ SLOTS: dict[str, tuple[str, ...]] = {
     "Force": ("body", "ref_body"),
     "Torque": ("point", "body", "ref_body"),
     "Wrench": ("point", "body", "ref_body"),
+    # accelerations (dynamics.md)
+    "AngularAcceleration": ("body", "ref_body"),
+    "LinearAcceleration": ("point", "body", "ref_body"),
+    "SpatialAcceleration": ("point", "body", "ref_body"),
+    "SpecificForce": ("point", "body", "ref_body"),
+    "Gravity": ("ref_body",),
 }
 for _name in list(SLOTS):
     SLOTS[_name + "Coord"] = (*SLOTS[_name], "coord_frame")
@@ -83,11 +90,15 @@ class Row:
     result: Pattern | None  # None: a float
     extra: tuple[str, ...] = ()  # non-relation parameters (dt)
     #: where a letter stands in two slots of the subject, the one the contract names
+    #: (``"slot"``), or the operand and slot it names (``"other.body"``)
     prefer: dict[tuple[str, str], str] = field(default_factory=dict)
     #: name parameters (a body name), each with the letter it puts in the result
     names: tuple[tuple[str, str], ...] = ()
     #: alternative forms of the arguments (name, arguments); ``args`` is the first
     forms: tuple[tuple[str, tuple[tuple[str, Pattern], ...]], ...] = ()
+    #: the operands in the order they fix letters, where the contract writes another
+    #: order than the subject's then the arguments' (``G.ref_body = F.ref_body``)
+    order: tuple[str, ...] = ()
 
 
 def _rows() -> list[Row]:
@@ -103,6 +114,7 @@ def _rows() -> list[Row]:
         prefer: dict[tuple[str, str], str] | None = None,
         names: dict[str, str] | None = None,
         forms: dict[str, dict[str, Pattern]] | None = None,
+        order: tuple[str, ...] = (),
     ) -> None:
         rows.append(
             Row(
@@ -115,6 +127,7 @@ def _rows() -> list[Row]:
                 prefer or {},
                 tuple((names or {}).items()),
                 tuple((form, tuple(a.items())) for form, a in (forms or {}).items()),
+                order,
             )
         )
 
@@ -350,7 +363,154 @@ def _rows() -> list[Row]:
             add(kind, operator, s, {"other": P(kind, s)}, P(kind, s))
         for operator in ("__mul__", "__rmul__", "__truediv__"):
             add(kind, operator, s, {}, P(kind, s), extra=("factor",))
+    _acceleration_rows(add, ccf)
     return rows
+
+
+def _acceleration_rows(add: Any, ccf: Any) -> None:
+    """dynamics.md: the acceleration of C w.r.t. D (point e, in [r]), specific force, gravity.
+
+    The velocities an operation needs carry the same letters as the relation they
+    belong to: the angular velocity of D w.r.t. E is ``D E r``.
+    """
+    # Angular acceleration (C, D, [r])
+    add("AngularAccelerationCoord", "inverse", "C D r", {}, P("AngularAccelerationCoord", "D C r"))
+    add(
+        "AngularAccelerationCoord",
+        "compose",
+        "C D r",
+        {
+            "other": P("AngularAccelerationCoord", "D E r"),
+            "other_angular_velocity": P("AngularVelocityCoord", "D E r"),
+            "angular_velocity": P("AngularVelocityCoord", "C D r"),
+        },
+        P("AngularAccelerationCoord", "C E r"),
+        prefer={("other_angular_velocity", "body"): "other.body"},  # W_de's bodies = A's
+    )
+    ccf("AngularAccelerationCoord", "C D r", "C D s")
+    # Linear (classical) acceleration (e|C, D, [r]) and specific force (e|C, W, [r])
+    for kind in ("LinearAccelerationCoord", "SpecificForceCoord"):
+        add(
+            kind,
+            "change_point",
+            "e C D r",
+            {
+                "position": P("PositionCoord", "e2 C e C r"),
+                "angular_velocity": P("AngularVelocityCoord", "C D r"),
+                "angular_acceleration": P("AngularAccelerationCoord", "C D r"),
+            },
+            P(kind, "e2 C D r"),
+        )
+        ccf(kind, "e C D r", "e C D s")
+    add(
+        "LinearAccelerationCoord",
+        "compose",
+        "e C D r",
+        {
+            "other": P("LinearAccelerationCoord", "e D E r"),
+            "other_angular_velocity": P("AngularVelocityCoord", "D E r"),
+            "velocity": P("LinearVelocityCoord", "e C D r"),
+        },
+        P("LinearAccelerationCoord", "e C E r"),
+    )
+    add(
+        "LinearAccelerationCoord",
+        "inverse",
+        "e C D r",
+        {
+            "angular_velocity": P("AngularVelocityCoord", "C D r"),
+            "velocity": P("LinearVelocityCoord", "e C D r"),
+        },
+        P("LinearAccelerationCoord", "e D C r"),
+    )
+    add(
+        "LinearAccelerationCoord",
+        "from_specific_force",
+        None,
+        {
+            "specific_force": P("SpecificForceCoord", "e C W r"),
+            "gravity": P("GravityCoord", "W r"),
+        },
+        P("LinearAccelerationCoord", "e C W r"),
+        order=("specific_force", "gravity"),  # G.ref_body = F.ref_body; G.coord = F.coord
+    )
+    add(
+        "LinearAccelerationCoord",
+        "specific_force",
+        "e C W r",
+        {"gravity": P("GravityCoord", "W r")},
+        P("SpecificForceCoord", "e C W r"),
+        order=("gravity", "self"),  # S.ref_body = G.ref_body; S.coord = G.coord
+    )
+    # Spatial acceleration (e|C, D, [r]): [a'; alpha]
+    add(
+        "SpatialAccelerationCoord",
+        "inverse",
+        "e C D r",
+        {},
+        P("SpatialAccelerationCoord", "e D C r"),
+    )
+    add(
+        "SpatialAccelerationCoord",
+        "compose",
+        "e C D r",
+        {
+            "other": P("SpatialAccelerationCoord", "e D E r"),
+            "other_twist": P("TwistCoord", "e D E r"),
+            "twist": P("TwistCoord", "e C D r"),
+        },
+        P("SpatialAccelerationCoord", "e C E r"),
+        prefer={  # V_de's slots = A's
+            ("other_twist", "point"): "other.point",
+            ("other_twist", "body"): "other.body",
+        },
+    )
+    add(
+        "SpatialAccelerationCoord",
+        "change_point",
+        "e C D r",
+        {"position": P("PositionCoord", "e2 C e C r")},
+        P("SpatialAccelerationCoord", "e2 C D r"),
+    )
+    ccf("SpatialAccelerationCoord", "e C D r", "e C D s")
+    add(
+        "SpatialAccelerationCoord",
+        "from_classical",
+        None,
+        {
+            "linear": P("LinearAccelerationCoord", "e C D r"),
+            "angular": P("AngularAccelerationCoord", "C D r"),
+            "twist": P("TwistCoord", "e C D r"),
+        },
+        P("SpatialAccelerationCoord", "e C D r"),
+    )
+    add(
+        "SpatialAccelerationCoord",
+        "classical",
+        "e C D r",
+        {"twist": P("TwistCoord", "e C D r")},
+        P("LinearAccelerationCoord", "e C D r"),
+    )
+    add(
+        "SpatialAccelerationCoord",
+        "angular",
+        "e C D r",
+        {},
+        P("AngularAccelerationCoord", "C D r"),
+    )
+    ccf("GravityCoord", "W r", "W s")
+    # Arithmetic of like relations
+    for kind, s in (
+        ("AngularAccelerationCoord", "C D r"),
+        ("LinearAccelerationCoord", "e C D r"),
+        ("SpatialAccelerationCoord", "e C D r"),
+        ("SpecificForceCoord", "e C W r"),
+        ("GravityCoord", "W r"),
+    ):
+        for operator in ("__add__", "__sub__"):
+            add(kind, operator, s, {"other": P(kind, s)}, P(kind, s))
+        for operator in ("__mul__", "__rmul__", "__truediv__"):
+            add(kind, operator, s, {}, P(kind, s), extra=("factor",))
 
 
 COORDINATE_ROWS: tuple[Row, ...] = tuple(_rows())
@@ -376,6 +536,7 @@ SEMANTIC_ROWS: tuple[Row, ...] = tuple(
         row.prefer,
         row.names,
         tuple((f, tuple((n, _semantic(p)) for n, p in a)) for f, a in row.forms),
+        row.order,
     )
     for row in COORDINATE_ROWS
     if row.name not in _COORD_ONLY
@@ -430,6 +591,9 @@ def _fixing(
     earlier: list[tuple[str, Pattern]], letter: str, slot: str, prefer: str | None
 ) -> tuple[str, str] | None:
     """The first earlier operand slot holding ``letter``; of several, the same kind."""
+    if prefer is not None and "." in prefer:  # the contract names the operand
+        operand, _, named = prefer.partition(".")
+        return operand, named
     for name, candidate in earlier:
         slots = [
             s
@@ -458,7 +622,12 @@ def constraints(r: Row) -> list[Constraint]:
     """
     earlier: list[tuple[str, Pattern]] = []
     args = list(r.args)
-    if r.subject is not None:
+    if r.order:  # the contract's own order (dynamics.md's gravity)
+        operands = dict(args)
+        if r.subject is not None:
+            operands["self"] = r.subject
+        args = [(name, operands[name]) for name in r.order]
+    elif r.subject is not None:
         earlier.append(("self", r.subject))
     else:
         # a class method: the contract writes "P.body = O.body", "L.body = W.body",

@@ -29,10 +29,16 @@ from geotypes.rules import RELATIONS as _RELATIONS
 
 if TYPE_CHECKING:
     from geotypes._checked import checked as checked
+    from geotypes._relations import AngularAcceleration as AngularAcceleration
+    from geotypes._relations import AngularAccelerationCoord as AngularAccelerationCoord
     from geotypes._relations import AngularVelocity as AngularVelocity
     from geotypes._relations import AngularVelocityCoord as AngularVelocityCoord
     from geotypes._relations import Force as Force
     from geotypes._relations import ForceCoord as ForceCoord
+    from geotypes._relations import Gravity as Gravity
+    from geotypes._relations import GravityCoord as GravityCoord
+    from geotypes._relations import LinearAcceleration as LinearAcceleration
+    from geotypes._relations import LinearAccelerationCoord as LinearAccelerationCoord
     from geotypes._relations import LinearVelocity as LinearVelocity
     from geotypes._relations import LinearVelocityCoord as LinearVelocityCoord
     from geotypes._relations import Orientation as Orientation
@@ -41,6 +47,10 @@ if TYPE_CHECKING:
     from geotypes._relations import PoseCoord as PoseCoord
     from geotypes._relations import Position as Position
     from geotypes._relations import PositionCoord as PositionCoord
+    from geotypes._relations import SpatialAcceleration as SpatialAcceleration
+    from geotypes._relations import SpatialAccelerationCoord as SpatialAccelerationCoord
+    from geotypes._relations import SpecificForce as SpecificForce
+    from geotypes._relations import SpecificForceCoord as SpecificForceCoord
     from geotypes._relations import Torque as Torque
     from geotypes._relations import TorqueCoord as TorqueCoord
     from geotypes._relations import Twist as Twist
@@ -55,12 +65,18 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ROTATION_TOLERANCE",
+    "AngularAcceleration",
+    "AngularAccelerationCoord",
     "AngularVelocity",
     "AngularVelocityCoord",
     "Force",
     "ForceCoord",
     "Frame",
     "GraphWarning",
+    "Gravity",
+    "GravityCoord",
+    "LinearAcceleration",
+    "LinearAccelerationCoord",
     "LinearVelocity",
     "LinearVelocityCoord",
     "Lit",
@@ -72,6 +88,10 @@ __all__ = [
     "PositionCoord",
     "RelationGraph",
     "SemanticError",
+    "SpatialAcceleration",
+    "SpatialAccelerationCoord",
+    "SpecificForce",
+    "SpecificForceCoord",
     "Torque",
     "TorqueCoord",
     "Twist",

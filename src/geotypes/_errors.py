@@ -35,3 +35,9 @@ class SemanticError(ValueError):
 
 # Shown as geotypes.SemanticError in tracebacks: the public name, not this module.
 SemanticError.__module__ = "geotypes"
+
+
+class MissingArgumentsError(SemanticError, TypeError):
+    """A call without arguments the operation needs for a reason the table explains
+    (``LinearAccelerationCoord.inverse()``: the Coriolis term). A TypeError too, as
+    Python's own missing-argument error is; ``code`` is ``geo-kind``."""

@@ -13,6 +13,10 @@ the alternative is known to hold. Alternatives, all derived from the table:
 - the same operation with the inverse of one argument (the argument of a change
   is *new w.r.t. old* for a point, *old w.r.t. new* for a reference point), or
   of the subject (a calibration read the other way round).
+
+A relation of the wrong kind gets a hint too when both kinds are accelerations
+(``rules.ACCELERATIONS``): the operations that convert one into the other
+(``classical(twist)`` of a spatial acceleration, ``from_classical``, ...).
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from collections.abc import Callable
 
 from geotypes import rules
 
-__all__ = ["SlotOf", "fits", "hints", "inverse_hint", "inverse_names"]
+__all__ = ["SlotOf", "fits", "hints", "inverse_hint", "inverse_names", "kind_hints"]
 
 #: ``slot_of(operand, slot)``: the name in ``slot`` of ``operand``, None if unknown.
 SlotOf = Callable[[str, str], "str | None"]
@@ -121,3 +125,40 @@ def hints(operation: rules.Operation, slot_of: SlotOf) -> list[str]:
         if inverted is not None and fits(operation, inverted):
             found.append(inverse_hint(operation.label, "the subject"))
     return found
+
+
+def _call(op: rules.Operation) -> str:
+    """``SpatialAccelerationCoord.classical(twist)``: an operation as a call."""
+    return f"{op.label}({', '.join(p.name for p in op.params)})"
+
+
+def kind_hints(operation: rules.Operation, operand: str, got: str) -> list[str]:
+    """A relation of kind ``got`` where ``operation`` expects another acceleration kind:
+    the table's conversions between the two, as short sentences."""
+    expected = operation.operand_kind(operand)
+    if got == expected or not {got, expected} <= set(rules.ACCELERATIONS):
+        return []
+
+    def converts(source: str, target: str) -> list[rules.Operation]:
+        return [
+            op
+            for op in rules.OPERATIONS.values()
+            if op.result.kind == target
+            and not op.is_operator
+            and (
+                (op.owner == source and not op.classmethod)
+                or (op.owner == target and op.classmethod and source in (p.kind for p in op.params))
+            )
+        ]
+
+    found = [
+        f"hint: {_article(got)} {got} is not {_article(expected)} {expected}: "
+        f"{_call(op)} {'gives one' if op.owner == got else 'builds one from it'}"
+        for op in converts(got, expected)
+    ]
+    found += [f"hint: {_call(op)} converts the other way round" for op in converts(expected, got)]
+    return found
+
+
+def _article(word: str) -> str:
+    return "an" if word[:1] in "AEIOU" else "a"

@@ -24,7 +24,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = [
+    "acceleration_change_point",
+    "acceleration_compose",
+    "acceleration_inverse",
     "add",
+    "angular_acceleration_compose",
     "divide",
     "first_half",
     "matmul_other_self",
@@ -47,6 +51,9 @@ __all__ = [
     "same",
     "scale",
     "second_half",
+    "spatial_acceleration_compose",
+    "spatial_classical",
+    "spatial_from_classical",
     "stack_pair",
     "subtract",
     "torque_change_point",
@@ -516,3 +523,57 @@ def power(twist: Array, wrench: Array) -> Array:
         return np.asarray(twist.dot(wrench))
     result: Array = np.sum(twist * wrench, axis=-1)
     return result
+
+
+# --------------------------------------------------------------------------
+# Accelerations (shared/design/dynamics.md). w, v: the angular velocity of C
+# w.r.t. D and the velocity of e|C w.r.t. D; 6-vectors are [linear; angular].
+# --------------------------------------------------------------------------
+
+
+def angular_acceleration_compose(
+    alpha: Array, alpha_other: Array, w_other: Array, w: Array
+) -> Array:
+    """alpha_C/E = alpha_C/D + alpha_D/E + w_D/E x w_C/D (the derivative taken in E)."""
+    return alpha + alpha_other + _cross(w_other, w)
+
+
+def acceleration_change_point(a: Array, p: Array, w: Array, alpha: Array) -> Array:
+    """a_e2 = a_e + alpha x p + w x (w x p), p the position of e2 w.r.t. e (same body)."""
+    return a + _cross(alpha, p) + _cross(w, _cross(w, p))
+
+
+def acceleration_compose(a: Array, a_other: Array, w_other: Array, v: Array) -> Array:
+    """a_e|C/E = a_e|C/D + a_e|D/E + 2 w_D/E x v_e|C/D (Coriolis)."""
+    return a + a_other + 2.0 * _cross(w_other, v)
+
+
+def acceleration_inverse(a: Array, w: Array, v: Array) -> Array:
+    """a_e|D/C = -a_e|C/D + 2 w_C/D x v_e|C/D: the composition with it is zero."""
+    return 2.0 * _cross(w, v) - a
+
+
+def _motion_cross(x: Array, y: Array) -> Array:
+    """[v1; w1] x [v2; w2] = [w1 x v2 + v1 x w2; w1 x w2] (Featherstone's crm)."""
+    v1, w1, v2, w2 = x[..., :3], x[..., 3:], y[..., :3], y[..., 3:]
+    return np.concatenate((_cross(w1, v2) + _cross(v1, w2), _cross(w1, w2)), axis=-1)
+
+
+def spatial_acceleration_compose(
+    acc: Array, acc_other: Array, twist_other: Array, twist: Array
+) -> Array:
+    """A_C/E = A_C/D + A_D/E + V_D/E x V_C/D, every twist at the same point."""
+    return acc + acc_other + _motion_cross(twist_other, twist)
+
+
+def spatial_from_classical(a: Array, alpha: Array, twist: Array) -> Array:
+    """[a - w x v; alpha] from the classical acceleration, the angular one and [v; w]."""
+    linear = a - _cross(twist[..., 3:], twist[..., :3])
+    if linear.shape != alpha.shape:
+        linear, alpha = np.broadcast_arrays(linear, alpha)
+    return np.concatenate((linear, alpha), axis=-1)
+
+
+def spatial_classical(acc: Array, twist: Array) -> Array:
+    """a = a' + w x v: the classical acceleration of the point, given the twist [v; w]."""
+    return acc[..., :3] + _cross(twist[..., 3:], twist[..., :3])

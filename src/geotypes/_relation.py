@@ -40,7 +40,7 @@ import numpy as np
 from numpy.typing import DTypeLike, NDArray
 
 from geotypes import _hints, _kernels, _validate, rules
-from geotypes._errors import SemanticError
+from geotypes._errors import MissingArgumentsError, SemanticError
 
 __all__ = ["CoordRelation", "Relation", "install_operations"]
 
@@ -412,10 +412,25 @@ def _compile_init(row: rules.Relation) -> Callable[..., None]:
 
 
 def _kind_error(op: rules.Operation, operand: str, arg: object) -> NoReturn:
-    raise SemanticError(
+    error = SemanticError(
         rules.format_kind_error(op, operand, type(arg).__name__),
         code="geo-kind",
         operation=op.label,
+    )
+    if sys.version_info >= (3, 11):
+        for hint in _hints.kind_hints(op, operand, type(arg).__name__):
+            error.add_note(hint)
+    raise error
+
+
+#: The default of the arguments of an operation with ``rules.MISSING_ARGUMENTS``.
+_MISSING: Final = object()
+
+
+def _missing_arguments(op: rules.Operation) -> NoReturn:
+    """A call without the arguments the table explains (the Coriolis term of an inverse)."""
+    raise MissingArgumentsError(
+        rules.format_missing_arguments(op) or op.label, code="geo-kind", operation=op.label
     )
 
 
@@ -557,7 +572,14 @@ def _compile_operation(
         "_concatenate": np.concatenate,
     }
     first = "cls" if op.classmethod else "self"
-    lines = [f"def {op.name}({', '.join([first, *(p.name for p in op.params)])}):"]
+    explained = rules.format_missing_arguments(op) is not None
+    params = [f"{p.name}=_MISSING" if explained else p.name for p in op.params]
+    lines = [f"def {op.name}({', '.join([first, *params])}):"]
+    if explained:  # leaving them out is a misconception the table explains
+        namespace["_MISSING"] = _MISSING
+        namespace["_missing_arguments"] = _missing_arguments
+        missing = " or ".join(f"{p.name} is _MISSING" for p in op.params)
+        lines.append(f"    if {missing}: _missing_arguments(_op)")
     if not op.classmethod:  # reached through the class, the subject can be anything
         namespace["_K_self"] = classes[op.owner]
         lines.append("    if not isinstance(self, _K_self): _kind_error(_op, 'self', self)")
@@ -800,9 +822,15 @@ _accel: Final = _load_accelerator()
 accelerated: Final = _accel is not None
 
 
+#: The most operands the accelerator's rows hold (``MAX_OPERANDS`` in ``_accel.c``).
+_ACCEL_MAX_OPERANDS: Final = 3
+
+
 def _accelerable(op: rules.Operation, kernels: tuple[str, ...]) -> bool:
     """Whether the accelerator runs ``op``: relation operands only, one kernel it has (or none)."""
     if op.forms or not all(param.is_relation for param in op.params):
+        return False
+    if len(op.operands) > _ACCEL_MAX_OPERANDS:  # compose of accelerations: Python runs it
         return False
     result = rules.RELATIONS.get(op.result.kind)
     if op.kernel is None:  # names only: a semantic relation's operation

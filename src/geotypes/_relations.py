@@ -1,4 +1,4 @@
-"""The eighteen relation classes; their constructors and operations come from the table.
+"""The relation classes; their constructors and operations come from the table.
 
 Each semantic relation (coordinate-free, names only) has a coordinate twin
 ``...Coord`` that adds the coordinate frame [coord_frame] and numbers. The
@@ -36,10 +36,16 @@ from geotypes._relation import (
 
 __all__ = [
     "REPRESENTATIONS",
+    "AngularAcceleration",
+    "AngularAccelerationCoord",
     "AngularVelocity",
     "AngularVelocityCoord",
     "Force",
     "ForceCoord",
+    "Gravity",
+    "GravityCoord",
+    "LinearAcceleration",
+    "LinearAccelerationCoord",
     "LinearVelocity",
     "LinearVelocityCoord",
     "Orientation",
@@ -48,6 +54,10 @@ __all__ = [
     "PoseCoord",
     "Position",
     "PositionCoord",
+    "SpatialAcceleration",
+    "SpatialAccelerationCoord",
+    "SpecificForce",
+    "SpecificForceCoord",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -265,6 +275,96 @@ class WrenchCoord(CoordRelation):
     6-vector [f; t] (force first, then the torque about e|C, both in [r]), or
     ``WrenchCoord(point, body, ref_body, coord_frame, force=f, torque=t)`` with
     two 3-vectors.
+    """
+
+    __slots__ = ()
+
+
+class AngularAcceleration(Relation):
+    """The angular acceleration of body C w.r.t. body D: ``AngularAcceleration(body, ref_body)``."""
+
+    __slots__ = ()
+
+
+class AngularAccelerationCoord(CoordRelation):
+    """The angular acceleration of C w.r.t. D in [r].
+
+    ``AngularAccelerationCoord(body, ref_body, coord_frame, numbers)``; numbers: the
+    3-vector alpha = d/dt w_C/D, expressed in [r].
+    """
+
+    __slots__ = ()
+
+
+class LinearAcceleration(Relation):
+    """The classical acceleration of the material point e|C w.r.t. body D.
+
+    ``LinearAcceleration(point, body, ref_body)``.
+    """
+
+    __slots__ = ()
+
+
+class LinearAccelerationCoord(CoordRelation):
+    """The classical acceleration of e|C w.r.t. D in [r].
+
+    ``LinearAccelerationCoord(point, body, ref_body, coord_frame, numbers)``; numbers:
+    the 3-vector a, the second derivative in D of the position of e|C, in [r]. Its
+    inverse needs the velocities (the Coriolis term): ``inverse(w, v)``.
+    """
+
+    __slots__ = ()
+
+
+class SpatialAcceleration(Relation):
+    """The spatial acceleration of body C w.r.t. body D, reference point e|C.
+
+    ``SpatialAcceleration(point, body, ref_body)``.
+    """
+
+    __slots__ = ()
+
+
+class SpatialAccelerationCoord(CoordRelation):
+    """The spatial acceleration of C w.r.t. D at e|C, in [r] (Featherstone's).
+
+    ``SpatialAccelerationCoord(point, body, ref_body, coord_frame, numbers)`` with
+    numbers the 6-vector [a'; alpha], a' = a_e - w x v_e: not the acceleration of a
+    point (``classical(twist)`` gives that; ``from_classical`` builds one).
+    """
+
+    __slots__ = ()
+
+
+class SpecificForce(Relation):
+    """The specific force at e|C w.r.t. the inertial body W.
+
+    ``SpecificForce(point, body, ref_body)``.
+    """
+
+    __slots__ = ()
+
+
+class SpecificForceCoord(CoordRelation):
+    """The specific force at e|C w.r.t. W in [r]: what an accelerometer reads.
+
+    ``SpecificForceCoord(point, body, ref_body, coord_frame, numbers)``; numbers: the
+    3-vector f = a - g (REP 145: at rest, z up, +9.81 along z).
+    """
+
+    __slots__ = ()
+
+
+class Gravity(Relation):
+    """The gravity of the inertial body W: ``Gravity(ref_body)``."""
+
+    __slots__ = ()
+
+
+class GravityCoord(CoordRelation):
+    """The gravity of W in [r]: ``GravityCoord(ref_body, coord_frame, numbers)``.
+
+    numbers: the 3-vector g, e.g. [0, 0, -9.81] in an ENU world frame.
     """
 
     __slots__ = ()

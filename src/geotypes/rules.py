@@ -45,6 +45,7 @@ __all__ = [
     "format_form_error",
     "format_frame_name_error",
     "format_kind_error",
+    "format_missing_arguments",
     "format_name_error",
     "format_unchecked",
     "format_violation",
@@ -242,6 +243,36 @@ _RELATION_ROWS: Final = (
         "[f; t]",
         components=("force", "torque"),
     ),
+    # Accelerations, gravity and specific force (shared/design/dynamics.md).
+    _coord(
+        "AngularAcceleration",
+        "body ref_body",
+        "angular acceleration of body w.r.t. ref_body",
+        (3,),
+        "alpha = d/dt w",
+    ),
+    _coord(
+        "LinearAcceleration",
+        "point body ref_body",
+        "linear (classical) acceleration of point|body w.r.t. ref_body",
+        (3,),
+        "a: the second derivative, in ref_body, of the position of the material point",
+    ),
+    _coord(
+        "SpatialAcceleration",
+        "point body ref_body",
+        "spatial acceleration of body w.r.t. ref_body, reference point point|body",
+        (6,),
+        "[a'; alpha] with a' = a - w x v (Featherstone; the order of a twist)",
+    ),
+    _coord(
+        "SpecificForce",
+        "point body ref_body",
+        "specific force at point|body w.r.t. the inertial body ref_body",
+        (3,),
+        "f = a - g: what an accelerometer reads",
+    ),
+    _coord("Gravity", "ref_body", "gravity of ref_body", (3,), "g"),
 )
 
 #: Every relation class by name, semantic and coordinate.
@@ -509,6 +540,12 @@ ARITHMETIC: Final = (
     "ForceCoord",
     "TorqueCoord",
     "WrenchCoord",
+    # and the accelerations (dynamics.md)
+    "AngularAccelerationCoord",
+    "LinearAccelerationCoord",
+    "SpatialAccelerationCoord",
+    "SpecificForceCoord",
+    "GravityCoord",
 )
 
 
@@ -1040,6 +1077,261 @@ _ROWS: list[Operation] = [
     ),
 ]
 
+
+# -------------------------------------------------- Accelerations (dynamics.md)
+#: The acceleration relations (the classical and spatial families, specific force and
+#: gravity), semantic and coordinate: their kind errors hint at the conversions between
+#: them (``_hints``).
+ACCELERATIONS: Final = tuple(
+    name
+    for base in (
+        "AngularAcceleration",
+        "LinearAcceleration",
+        "SpatialAcceleration",
+        "SpecificForce",
+        "Gravity",
+    )
+    for name in (base, base + "Coord")
+)
+
+#: A point's acceleration moved to another point of the same body: the constraints of
+#: ``LinearAccelerationCoord.change_point`` and ``SpecificForceCoord.change_point``.
+_ACCELERATION_CHANGE_POINT: Final = (
+    "position: PositionCoord, angular_velocity: AngularVelocityCoord, "
+    "angular_acceleration: AngularAccelerationCoord",
+    "position.ref_point = self.point; position.body = self.body; "
+    "position.ref_body = self.body; position.coord_frame = self.coord_frame; "
+    "angular_velocity.body = self.body; angular_velocity.ref_body = self.ref_body; "
+    "angular_acceleration.body = self.body; angular_acceleration.ref_body = self.ref_body; "
+    "angular_velocity.coord_frame = self.coord_frame; "
+    "angular_acceleration.coord_frame = self.coord_frame",
+)
+
+#: Why an operation takes arguments a reader may expect it not to need, by label: the
+#: message of a call that leaves them out, at run time (``SemanticError``, ``geo-kind``)
+#: and in mypy (a note beside its missing-argument error).
+MISSING_ARGUMENTS: Final = {
+    f"{owner}.inverse": (
+        "{operation}: the inverse of a classical acceleration is not its negation: it "
+        "needs the angular velocity of the body w.r.t. the reference body and the "
+        "velocity of the point (the Coriolis term 2 w x v): "
+        "inverse(angular_velocity, velocity)"
+    )
+    for owner in ("LinearAccelerationCoord", "LinearAcceleration")
+}
+
+
+def format_missing_arguments(operation: Operation) -> str | None:
+    """The message of a call of ``operation`` without its arguments, if the table has one."""
+    template = MISSING_ARGUMENTS.get(operation.label)
+    return None if template is None else template.format(operation=operation.label)
+
+
+def _acceleration_rows() -> list[Operation]:
+    """The operations of ``dynamics.md``: angular, classical and spatial accelerations,
+    specific force and gravity."""
+    return [
+        # ------------------------------------------------ Angular acceleration
+        *_op(
+            "AngularAccelerationCoord",
+            "inverse",
+            "",
+            "",
+            ("AngularAccelerationCoord", "self.ref_body, self.body, self.coord_frame"),
+            "negate",
+            "The angular acceleration of D w.r.t. C: -alpha.",
+        ),
+        *_op(
+            "AngularAccelerationCoord",
+            "compose",
+            "other: AngularAccelerationCoord, other_angular_velocity: AngularVelocityCoord, "
+            "angular_velocity: AngularVelocityCoord",
+            "other.body = self.ref_body; "
+            "other_angular_velocity.body = other.body; "
+            "other_angular_velocity.ref_body = other.ref_body; "
+            "angular_velocity.body = self.body; angular_velocity.ref_body = self.ref_body; "
+            "other.coord_frame = self.coord_frame; "
+            "other_angular_velocity.coord_frame = self.coord_frame; "
+            "angular_velocity.coord_frame = self.coord_frame",
+            ("AngularAccelerationCoord", "self.body, other.ref_body, self.coord_frame"),
+            "angular_acceleration_compose",
+            "Chain C w.r.t. D with D w.r.t. E into C w.r.t. E, given the angular velocities "
+            "of D w.r.t. E and of C w.r.t. D: alpha + alpha_other + w_other x w.",
+        ),
+        *_change_coordinate_frame("AngularAccelerationCoord", "rotate_vector"),
+        # ------------------------------------------ Linear (classical) acceleration
+        *_op(
+            "LinearAccelerationCoord",
+            "change_point",
+            _ACCELERATION_CHANGE_POINT[0],
+            _ACCELERATION_CHANGE_POINT[1],
+            (
+                "LinearAccelerationCoord",
+                _self_slots("LinearAccelerationCoord", point="position.point"),
+            ),
+            "acceleration_change_point",
+            "Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C and the "
+            "angular velocity and acceleration of C w.r.t. D: a + alpha x p + w x (w x p).",
+        ),
+        *_op(
+            "LinearAccelerationCoord",
+            "compose",
+            "other: LinearAccelerationCoord, other_angular_velocity: AngularVelocityCoord, "
+            "velocity: LinearVelocityCoord",
+            "other.point = self.point; other.body = self.ref_body; "
+            "other_angular_velocity.body = self.ref_body; "
+            "other_angular_velocity.ref_body = other.ref_body; "
+            "velocity.point = self.point; velocity.body = self.body; "
+            "velocity.ref_body = self.ref_body; "
+            "other.coord_frame = self.coord_frame; "
+            "other_angular_velocity.coord_frame = self.coord_frame; "
+            "velocity.coord_frame = self.coord_frame",
+            ("LinearAccelerationCoord", "self.point, self.body, other.ref_body, self.coord_frame"),
+            "acceleration_compose",
+            "Chain e|C w.r.t. D with e|D (the point of D coinciding with e) w.r.t. E into "
+            "e|C w.r.t. E, given the angular velocity of D w.r.t. E and the velocity of e|C "
+            "w.r.t. D: a + a_other + 2 w_other x v (Coriolis).",
+        ),
+        *_op(
+            "LinearAccelerationCoord",
+            "inverse",
+            "angular_velocity: AngularVelocityCoord, velocity: LinearVelocityCoord",
+            "angular_velocity.body = self.body; angular_velocity.ref_body = self.ref_body; "
+            "velocity.point = self.point; velocity.body = self.body; "
+            "velocity.ref_body = self.ref_body; "
+            "angular_velocity.coord_frame = self.coord_frame; "
+            "velocity.coord_frame = self.coord_frame",
+            ("LinearAccelerationCoord", "self.point, self.ref_body, self.body, self.coord_frame"),
+            "acceleration_inverse",
+            "The acceleration of e|D (the point of D coinciding with e) w.r.t. C, given the "
+            "angular velocity of C w.r.t. D and the velocity of e|C w.r.t. D: -a + 2 w x v. "
+            "Not the negation: the Coriolis term.",
+        ),
+        *_change_coordinate_frame("LinearAccelerationCoord", "rotate_vector"),
+        *_op(
+            "LinearAccelerationCoord",
+            "from_specific_force",
+            "specific_force: SpecificForceCoord, gravity: GravityCoord",
+            "gravity.ref_body = specific_force.ref_body; "
+            "gravity.coord_frame = specific_force.coord_frame",
+            (
+                "LinearAccelerationCoord",
+                "specific_force.point, specific_force.body, specific_force.ref_body, "
+                "specific_force.coord_frame",
+            ),
+            "add",
+            "The acceleration of e|C w.r.t. the inertial body W from the specific force at "
+            "e|C and the gravity of W, in one coordinate frame: f + g.",
+            classmethod=True,
+        ),
+        *_op(
+            "LinearAccelerationCoord",
+            "specific_force",
+            "gravity: GravityCoord",
+            "self.ref_body = gravity.ref_body; self.coord_frame = gravity.coord_frame",
+            ("SpecificForceCoord", _self_slots("LinearAccelerationCoord")),
+            "subtract",
+            "What an accelerometer at e|C reads, given the gravity of the inertial body W "
+            "in the same coordinate frame: a - g.",
+        ),
+        # --------------------------------------------------- Spatial acceleration
+        *_op(
+            "SpatialAccelerationCoord",
+            "inverse",
+            "",
+            "",
+            ("SpatialAccelerationCoord", "self.point, self.ref_body, self.body, self.coord_frame"),
+            "negate",
+            "The spatial acceleration of D w.r.t. C at the point of D coinciding with e: "
+            "-[a'; alpha].",
+        ),
+        *_op(
+            "SpatialAccelerationCoord",
+            "compose",
+            "other: SpatialAccelerationCoord, other_twist: TwistCoord, twist: TwistCoord",
+            "other.point = self.point; other.body = self.ref_body; "
+            "other_twist.point = other.point; other_twist.body = other.body; "
+            "other_twist.ref_body = other.ref_body; "
+            "twist.point = self.point; twist.body = self.body; twist.ref_body = self.ref_body; "
+            "other.coord_frame = self.coord_frame; other_twist.coord_frame = self.coord_frame; "
+            "twist.coord_frame = self.coord_frame",
+            ("SpatialAccelerationCoord", "self.point, self.body, other.ref_body, self.coord_frame"),
+            "spatial_acceleration_compose",
+            "Chain C w.r.t. D with D w.r.t. E, both at point e, given the twists of D w.r.t. "
+            "E and of C w.r.t. D: A + A_other + V_other x V, with [v1; w1] x [v2; w2] = "
+            "[w1 x v2 + v1 x w2; w1 x w2].",
+        ),
+        *_op(
+            "SpatialAccelerationCoord",
+            "change_point",
+            "position: PositionCoord",
+            "position.ref_point = self.point; position.body = self.body; "
+            "position.ref_body = self.body; position.coord_frame = self.coord_frame",
+            (
+                "SpatialAccelerationCoord",
+                _self_slots("SpatialAccelerationCoord", point="position.point"),
+            ),
+            "twist_change_point",
+            "Move the reference point from e|C to e2|C, given the position of e2|C w.r.t. "
+            "e|C: a' + alpha x p, alpha unchanged (as a twist's).",
+        ),
+        *_change_coordinate_frame("SpatialAccelerationCoord", "rotate_pair"),
+        *_op(
+            "SpatialAccelerationCoord",
+            "from_classical",
+            "linear: LinearAccelerationCoord, angular: AngularAccelerationCoord, twist: TwistCoord",
+            "linear.point = twist.point; linear.body = twist.body; "
+            "linear.ref_body = twist.ref_body; angular.body = twist.body; "
+            "angular.ref_body = twist.ref_body; linear.coord_frame = twist.coord_frame; "
+            "angular.coord_frame = twist.coord_frame",
+            (
+                "SpatialAccelerationCoord",
+                "linear.point, linear.body, linear.ref_body, linear.coord_frame",
+            ),
+            "spatial_from_classical",
+            "The spatial acceleration from the classical acceleration of e|C, the angular "
+            "acceleration and the twist at e: [a - w x v; alpha].",
+            classmethod=True,
+        ),
+        *_op(
+            "SpatialAccelerationCoord",
+            "classical",
+            "twist: TwistCoord",
+            "twist.point = self.point; twist.body = self.body; twist.ref_body = self.ref_body; "
+            "twist.coord_frame = self.coord_frame",
+            ("LinearAccelerationCoord", _self_slots("SpatialAccelerationCoord")),
+            "spatial_classical",
+            "The classical acceleration of the material point e|C, given the twist at e: "
+            "a' + w x v. (There is no linear(): a' is not the acceleration of a point.)",
+        ),
+        *_op(
+            "SpatialAccelerationCoord",
+            "angular",
+            "",
+            "",
+            ("AngularAccelerationCoord", "self.body, self.ref_body, self.coord_frame"),
+            "second_half",
+            "The angular acceleration part.",
+        ),
+        # ------------------------------------------------ Specific force, gravity
+        *_op(
+            "SpecificForceCoord",
+            "change_point",
+            _ACCELERATION_CHANGE_POINT[0],
+            _ACCELERATION_CHANGE_POINT[1],
+            ("SpecificForceCoord", _self_slots("SpecificForceCoord", point="position.point")),
+            "acceleration_change_point",
+            "Move the point from e|C to e2|C (an IMU's lever arm), given the position of "
+            "e2|C w.r.t. e|C and the angular velocity and acceleration of C w.r.t. W: "
+            "f + alpha x p + w x (w x p) (gravity is uniform).",
+        ),
+        *_change_coordinate_frame("SpecificForceCoord", "rotate_vector"),
+        *_change_coordinate_frame("GravityCoord", "rotate_vector"),
+    ]
+
+
+_ROWS += _acceleration_rows()
+
 _ROWS += [op for owner in ARITHMETIC for op in _arithmetic(owner)]
 
 #: Every operation, keyed by ``(owner, name)``.
@@ -1306,6 +1598,7 @@ def _table_hash() -> str:
         UNCHECKED_ELEMENTS,
         UNREAD_ELEMENTS,
         SPLAT_ELEMENTS,
+        *MISSING_ARGUMENTS.values(),
     ):
         digest.update(template.encode())
     return digest.hexdigest()[:16]

@@ -43,7 +43,7 @@ from mypy.types import (
     get_proper_type,
 )
 
-from geotypes._hints import hints
+from geotypes._hints import hints, kind_hints
 from geotypes.rules import (
     NAME,
     OPERATIONS,
@@ -53,6 +53,7 @@ from geotypes.rules import (
     form_code,
     format_form_error,
     format_kind_error,
+    format_missing_arguments,
     format_name_error,
     format_unchecked,
     format_violation,
@@ -249,6 +250,9 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
     for operand in op.operands:
         kind = op.operand_kind(operand)
         if operand not in site.types:  # a missing argument: mypy reports it
+            explained = format_missing_arguments(op)
+            if explained is not None:  # and the table says why it is needed
+                _note(ctx, explained, ctx.context)
             return AnyType(TypeOfAny.from_error)
         try:
             per_operand[operand] = _relation_views(site.types[operand], kind)
@@ -256,6 +260,8 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
             ctx.api.fail(
                 format_kind_error(op, operand, mismatch.shown), site.context(operand), code=KIND
             )
+            for note in kind_hints(op, operand, mismatch.shown):
+                _note(ctx, note, site.context(operand))
             kind_broken = True
     if kind_broken:
         return AnyType(TypeOfAny.from_error)

@@ -17,12 +17,20 @@ from typing_extensions import LiteralString
 from scipy.spatial.transform import Rotation
 
 __all__ = [
+    "AngularAcceleration",
+    "AngularAccelerationCoord",
     "AngularVelocity",
     "AngularVelocityCoord",
+    "AnyAngularAcceleration",
+    "AnyAngularAccelerationCoord",
     "AnyAngularVelocity",
     "AnyAngularVelocityCoord",
     "AnyForce",
     "AnyForceCoord",
+    "AnyGravity",
+    "AnyGravityCoord",
+    "AnyLinearAcceleration",
+    "AnyLinearAccelerationCoord",
     "AnyLinearVelocity",
     "AnyLinearVelocityCoord",
     "AnyOrientation",
@@ -31,6 +39,10 @@ __all__ = [
     "AnyPoseCoord",
     "AnyPosition",
     "AnyPositionCoord",
+    "AnySpatialAcceleration",
+    "AnySpatialAccelerationCoord",
+    "AnySpecificForce",
+    "AnySpecificForceCoord",
     "AnyTorque",
     "AnyTorqueCoord",
     "AnyTwist",
@@ -41,6 +53,10 @@ __all__ = [
     "ForceCoord",
     "Frame",
     "GraphWarning",
+    "Gravity",
+    "GravityCoord",
+    "LinearAcceleration",
+    "LinearAccelerationCoord",
     "LinearVelocity",
     "LinearVelocityCoord",
     "Lit",
@@ -53,6 +69,10 @@ __all__ = [
     "ROTATION_TOLERANCE",
     "RelationGraph",
     "SemanticError",
+    "SpatialAcceleration",
+    "SpatialAccelerationCoord",
+    "SpecificForce",
+    "SpecificForceCoord",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -115,6 +135,10 @@ _PositionCoordFrame = TypeVar("_PositionCoordFrame", bound=str)
 _PositionPoint = TypeVar("_PositionPoint", bound=str)
 _PositionRefBody = TypeVar("_PositionRefBody", bound=str)
 _PositionRefPoint = TypeVar("_PositionRefPoint", bound=str)
+_SpecificForceBody = TypeVar("_SpecificForceBody", bound=str)
+_SpecificForceCoordFrame = TypeVar("_SpecificForceCoordFrame", bound=str)
+_SpecificForcePoint = TypeVar("_SpecificForcePoint", bound=str)
+_SpecificForceRefBody = TypeVar("_SpecificForceRefBody", bound=str)
 _TorquePoint = TypeVar("_TorquePoint", bound=str)
 
 
@@ -1006,6 +1030,359 @@ class WrenchCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __truediv__(self, factor: _Factor) -> WrenchCoord[_Point, _Body, _RefBody, _CoordFrame]:
         """The relation divided by a non-zero real factor k."""
 
+
+class AngularAcceleration(Generic[_Body, _RefBody]):
+    """Angular acceleration of body w.r.t. ref_body."""
+    @overload
+    def __init__(self: AngularAcceleration[_LitBody, _LitRefBody], body: _LitBody, ref_body: _LitRefBody) -> None: ...
+    @overload
+    def __init__(self: AngularAcceleration[Any, Any], body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def names(self) -> tuple[_Body, _RefBody]: ...
+    def inverse(self) -> AngularAcceleration[_RefBody, _Body]:
+        """The angular acceleration of D w.r.t. C: -alpha."""
+    def compose(self, other: AngularAcceleration[_RefBody, _OtherRefBody], other_angular_velocity: AngularVelocity[_RefBody, _OtherRefBody], angular_velocity: AngularVelocity[_Body, _RefBody]) -> AngularAcceleration[_Body, _OtherRefBody]:
+        """Chain C w.r.t. D with D w.r.t. E into C w.r.t. E, given the angular velocities of D w.r.t. E and of C w.r.t. D: alpha + alpha_other + w_other x w."""
+
+
+class AngularAccelerationCoord(Generic[_Body, _RefBody, _CoordFrame]):
+    """Angular acceleration of body w.r.t. ref_body, in coordinate frame [coord_frame]; numbers (3,): alpha = d/dt w."""
+    @overload
+    def __init__(self: AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame], body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
+    @overload
+    def __init__(self: AngularAccelerationCoord[Any, Any, Any], body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def coord_frame(self) -> _CoordFrame: ...
+    @property
+    def names(self) -> tuple[_Body, _RefBody, _CoordFrame]: ...
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> NDArray[np.float64]: ...
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The leading axes of the numbers: () for a single relation, (N,) for N."""
+    def __len__(self) -> int:
+        """The length of the first batch axis; TypeError for a single relation."""
+    def __bool__(self) -> bool: ...
+    def __getitem__(self, index: Any) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """An element or a sub-batch, with the same names."""
+    def __iter__(self) -> Iterator[AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]]:
+        """The elements along the first batch axis, with the same names."""
+    def isclose(self, other: AngularAccelerationCoord[Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """Same class and names, numbers within a tolerance (an array for batches)."""
+    def allclose(self, other: AngularAccelerationCoord[Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """isclose for every relation of the batches: one bool."""
+    def inverse(self) -> AngularAccelerationCoord[_RefBody, _Body, _CoordFrame]:
+        """The angular acceleration of D w.r.t. C: -alpha."""
+    def compose(self, other: AngularAccelerationCoord[_RefBody, _OtherRefBody, _CoordFrame], other_angular_velocity: AngularVelocityCoord[_RefBody, _OtherRefBody, _CoordFrame], angular_velocity: AngularVelocityCoord[_Body, _RefBody, _CoordFrame]) -> AngularAccelerationCoord[_Body, _OtherRefBody, _CoordFrame]:
+        """Chain C w.r.t. D with D w.r.t. E into C w.r.t. E, given the angular velocities of D w.r.t. E and of C w.r.t. D: alpha + alpha_other + w_other x w."""
+    def change_coordinate_frame(self, orientation: OrientationCoord[_CoordFrame, _OrientationBody, _OrientationRefOrientationFrame, _OrientationRefBody, _OrientationCoordFrame]) -> AngularAccelerationCoord[_Body, _RefBody, _OrientationRefOrientationFrame]:
+        """Express the same relation in another coordinate frame [s], given the orientation of the current coordinate frame w.r.t. [s]. Instantaneous: no body constraint."""
+    def __add__(self, other: AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """The sum of two estimates of the same relation: x + x_other."""
+    def __sub__(self, other: AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """The difference of two estimates of the same relation."""
+    def __mul__(self, factor: _Factor) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """The relation scaled by a real factor k (or a batch of them)."""
+    def __rmul__(self, factor: _Factor) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """k * x: the relation scaled by a real factor k (or a batch)."""
+    def __truediv__(self, factor: _Factor) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """The relation divided by a non-zero real factor k."""
+
+
+class LinearAcceleration(Generic[_Point, _Body, _RefBody]):
+    """Linear (classical) acceleration of point|body w.r.t. ref_body."""
+    @overload
+    def __init__(self: LinearAcceleration[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
+    @overload
+    def __init__(self: LinearAcceleration[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def point(self) -> _Point: ...
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def names(self) -> tuple[_Point, _Body, _RefBody]: ...
+    def change_point(self, position: Position[_PositionPoint, _Body, _Point, _Body], angular_velocity: AngularVelocity[_Body, _RefBody], angular_acceleration: AngularAcceleration[_Body, _RefBody]) -> LinearAcceleration[_PositionPoint, _Body, _RefBody]:
+        """Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C and the angular velocity and acceleration of C w.r.t. D: a + alpha x p + w x (w x p)."""
+    def compose(self, other: LinearAcceleration[_Point, _RefBody, _OtherRefBody], other_angular_velocity: AngularVelocity[_RefBody, _OtherRefBody], velocity: LinearVelocity[_Point, _Body, _RefBody]) -> LinearAcceleration[_Point, _Body, _OtherRefBody]:
+        """Chain e|C w.r.t. D with e|D (the point of D coinciding with e) w.r.t. E into e|C w.r.t. E, given the angular velocity of D w.r.t. E and the velocity of e|C w.r.t. D: a + a_other + 2 w_other x v (Coriolis)."""
+    def inverse(self, angular_velocity: AngularVelocity[_Body, _RefBody], velocity: LinearVelocity[_Point, _Body, _RefBody]) -> LinearAcceleration[_Point, _RefBody, _Body]:
+        """The acceleration of e|D (the point of D coinciding with e) w.r.t. C, given the angular velocity of C w.r.t. D and the velocity of e|C w.r.t. D: -a + 2 w x v. Not the negation: the Coriolis term."""
+    @classmethod
+    def from_specific_force(cls, specific_force: SpecificForce[_SpecificForcePoint, _SpecificForceBody, _SpecificForceRefBody], gravity: Gravity[_SpecificForceRefBody]) -> LinearAcceleration[_SpecificForcePoint, _SpecificForceBody, _SpecificForceRefBody]:
+        """The acceleration of e|C w.r.t. the inertial body W from the specific force at e|C and the gravity of W, in one coordinate frame: f + g."""
+    def specific_force(self, gravity: Gravity[_RefBody]) -> SpecificForce[_Point, _Body, _RefBody]:
+        """What an accelerometer at e|C reads, given the gravity of the inertial body W in the same coordinate frame: a - g."""
+
+
+class LinearAccelerationCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
+    """Linear (classical) acceleration of point|body w.r.t. ref_body, in coordinate frame [coord_frame]; numbers (3,): a: the second derivative, in ref_body, of the position of the material point."""
+    @overload
+    def __init__(self: LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
+    @overload
+    def __init__(self: LinearAccelerationCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def point(self) -> _Point: ...
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def coord_frame(self) -> _CoordFrame: ...
+    @property
+    def names(self) -> tuple[_Point, _Body, _RefBody, _CoordFrame]: ...
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> NDArray[np.float64]: ...
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The leading axes of the numbers: () for a single relation, (N,) for N."""
+    def __len__(self) -> int:
+        """The length of the first batch axis; TypeError for a single relation."""
+    def __bool__(self) -> bool: ...
+    def __getitem__(self, index: Any) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """An element or a sub-batch, with the same names."""
+    def __iter__(self) -> Iterator[LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]]:
+        """The elements along the first batch axis, with the same names."""
+    def isclose(self, other: LinearAccelerationCoord[Any, Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """Same class and names, numbers within a tolerance (an array for batches)."""
+    def allclose(self, other: LinearAccelerationCoord[Any, Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """isclose for every relation of the batches: one bool."""
+    def change_point(self, position: PositionCoord[_PositionPoint, _Body, _Point, _Body, _CoordFrame], angular_velocity: AngularVelocityCoord[_Body, _RefBody, _CoordFrame], angular_acceleration: AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]) -> LinearAccelerationCoord[_PositionPoint, _Body, _RefBody, _CoordFrame]:
+        """Move the point from e|C to e2|C, given the position of e2|C w.r.t. e|C and the angular velocity and acceleration of C w.r.t. D: a + alpha x p + w x (w x p)."""
+    def compose(self, other: LinearAccelerationCoord[_Point, _RefBody, _OtherRefBody, _CoordFrame], other_angular_velocity: AngularVelocityCoord[_RefBody, _OtherRefBody, _CoordFrame], velocity: LinearVelocityCoord[_Point, _Body, _RefBody, _CoordFrame]) -> LinearAccelerationCoord[_Point, _Body, _OtherRefBody, _CoordFrame]:
+        """Chain e|C w.r.t. D with e|D (the point of D coinciding with e) w.r.t. E into e|C w.r.t. E, given the angular velocity of D w.r.t. E and the velocity of e|C w.r.t. D: a + a_other + 2 w_other x v (Coriolis)."""
+    def inverse(self, angular_velocity: AngularVelocityCoord[_Body, _RefBody, _CoordFrame], velocity: LinearVelocityCoord[_Point, _Body, _RefBody, _CoordFrame]) -> LinearAccelerationCoord[_Point, _RefBody, _Body, _CoordFrame]:
+        """The acceleration of e|D (the point of D coinciding with e) w.r.t. C, given the angular velocity of C w.r.t. D and the velocity of e|C w.r.t. D: -a + 2 w x v. Not the negation: the Coriolis term."""
+    def change_coordinate_frame(self, orientation: OrientationCoord[_CoordFrame, _OrientationBody, _OrientationRefOrientationFrame, _OrientationRefBody, _OrientationCoordFrame]) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _OrientationRefOrientationFrame]:
+        """Express the same relation in another coordinate frame [s], given the orientation of the current coordinate frame w.r.t. [s]. Instantaneous: no body constraint."""
+    @classmethod
+    def from_specific_force(cls, specific_force: SpecificForceCoord[_SpecificForcePoint, _SpecificForceBody, _SpecificForceRefBody, _SpecificForceCoordFrame], gravity: GravityCoord[_SpecificForceRefBody, _SpecificForceCoordFrame]) -> LinearAccelerationCoord[_SpecificForcePoint, _SpecificForceBody, _SpecificForceRefBody, _SpecificForceCoordFrame]:
+        """The acceleration of e|C w.r.t. the inertial body W from the specific force at e|C and the gravity of W, in one coordinate frame: f + g."""
+    def specific_force(self, gravity: GravityCoord[_RefBody, _CoordFrame]) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """What an accelerometer at e|C reads, given the gravity of the inertial body W in the same coordinate frame: a - g."""
+    def __add__(self, other: LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The sum of two estimates of the same relation: x + x_other."""
+    def __sub__(self, other: LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The difference of two estimates of the same relation."""
+    def __mul__(self, factor: _Factor) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The relation scaled by a real factor k (or a batch of them)."""
+    def __rmul__(self, factor: _Factor) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """k * x: the relation scaled by a real factor k (or a batch)."""
+    def __truediv__(self, factor: _Factor) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The relation divided by a non-zero real factor k."""
+
+
+class SpatialAcceleration(Generic[_Point, _Body, _RefBody]):
+    """Spatial acceleration of body w.r.t. ref_body, reference point point|body."""
+    @overload
+    def __init__(self: SpatialAcceleration[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
+    @overload
+    def __init__(self: SpatialAcceleration[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def point(self) -> _Point: ...
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def names(self) -> tuple[_Point, _Body, _RefBody]: ...
+    def inverse(self) -> SpatialAcceleration[_Point, _RefBody, _Body]:
+        """The spatial acceleration of D w.r.t. C at the point of D coinciding with e: -[a'; alpha]."""
+    def compose(self, other: SpatialAcceleration[_Point, _RefBody, _OtherRefBody], other_twist: Twist[_Point, _RefBody, _OtherRefBody], twist: Twist[_Point, _Body, _RefBody]) -> SpatialAcceleration[_Point, _Body, _OtherRefBody]:
+        """Chain C w.r.t. D with D w.r.t. E, both at point e, given the twists of D w.r.t. E and of C w.r.t. D: A + A_other + V_other x V, with [v1; w1] x [v2; w2] = [w1 x v2 + v1 x w2; w1 x w2]."""
+    def change_point(self, position: Position[_PositionPoint, _Body, _Point, _Body]) -> SpatialAcceleration[_PositionPoint, _Body, _RefBody]:
+        """Move the reference point from e|C to e2|C, given the position of e2|C w.r.t. e|C: a' + alpha x p, alpha unchanged (as a twist's)."""
+    @classmethod
+    def from_classical(cls, linear: LinearAcceleration[_LinearPoint, _LinearBody, _LinearRefBody], angular: AngularAcceleration[_LinearBody, _LinearRefBody], twist: Twist[_LinearPoint, _LinearBody, _LinearRefBody]) -> SpatialAcceleration[_LinearPoint, _LinearBody, _LinearRefBody]:
+        """The spatial acceleration from the classical acceleration of e|C, the angular acceleration and the twist at e: [a - w x v; alpha]."""
+    def classical(self, twist: Twist[_Point, _Body, _RefBody]) -> LinearAcceleration[_Point, _Body, _RefBody]:
+        """The classical acceleration of the material point e|C, given the twist at e: a' + w x v. (There is no linear(): a' is not the acceleration of a point.)"""
+    def angular(self) -> AngularAcceleration[_Body, _RefBody]:
+        """The angular acceleration part."""
+
+
+class SpatialAccelerationCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
+    """Spatial acceleration of body w.r.t. ref_body, reference point point|body, in coordinate frame [coord_frame]; numbers (6,): [a'; alpha] with a' = a - w x v (Featherstone; the order of a twist)."""
+    @overload
+    def __init__(self: SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
+    @overload
+    def __init__(self: SpatialAccelerationCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def point(self) -> _Point: ...
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def coord_frame(self) -> _CoordFrame: ...
+    @property
+    def names(self) -> tuple[_Point, _Body, _RefBody, _CoordFrame]: ...
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> NDArray[np.float64]: ...
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The leading axes of the numbers: () for a single relation, (N,) for N."""
+    def __len__(self) -> int:
+        """The length of the first batch axis; TypeError for a single relation."""
+    def __bool__(self) -> bool: ...
+    def __getitem__(self, index: Any) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """An element or a sub-batch, with the same names."""
+    def __iter__(self) -> Iterator[SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]]:
+        """The elements along the first batch axis, with the same names."""
+    def isclose(self, other: SpatialAccelerationCoord[Any, Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """Same class and names, numbers within a tolerance (an array for batches)."""
+    def allclose(self, other: SpatialAccelerationCoord[Any, Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """isclose for every relation of the batches: one bool."""
+    def inverse(self) -> SpatialAccelerationCoord[_Point, _RefBody, _Body, _CoordFrame]:
+        """The spatial acceleration of D w.r.t. C at the point of D coinciding with e: -[a'; alpha]."""
+    def compose(self, other: SpatialAccelerationCoord[_Point, _RefBody, _OtherRefBody, _CoordFrame], other_twist: TwistCoord[_Point, _RefBody, _OtherRefBody, _CoordFrame], twist: TwistCoord[_Point, _Body, _RefBody, _CoordFrame]) -> SpatialAccelerationCoord[_Point, _Body, _OtherRefBody, _CoordFrame]:
+        """Chain C w.r.t. D with D w.r.t. E, both at point e, given the twists of D w.r.t. E and of C w.r.t. D: A + A_other + V_other x V, with [v1; w1] x [v2; w2] = [w1 x v2 + v1 x w2; w1 x w2]."""
+    def change_point(self, position: PositionCoord[_PositionPoint, _Body, _Point, _Body, _CoordFrame]) -> SpatialAccelerationCoord[_PositionPoint, _Body, _RefBody, _CoordFrame]:
+        """Move the reference point from e|C to e2|C, given the position of e2|C w.r.t. e|C: a' + alpha x p, alpha unchanged (as a twist's)."""
+    def change_coordinate_frame(self, orientation: OrientationCoord[_CoordFrame, _OrientationBody, _OrientationRefOrientationFrame, _OrientationRefBody, _OrientationCoordFrame]) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _OrientationRefOrientationFrame]:
+        """Express the same relation in another coordinate frame [s], given the orientation of the current coordinate frame w.r.t. [s]. Instantaneous: no body constraint."""
+    @classmethod
+    def from_classical(cls, linear: LinearAccelerationCoord[_LinearPoint, _LinearBody, _LinearRefBody, _LinearCoordFrame], angular: AngularAccelerationCoord[_LinearBody, _LinearRefBody, _LinearCoordFrame], twist: TwistCoord[_LinearPoint, _LinearBody, _LinearRefBody, _LinearCoordFrame]) -> SpatialAccelerationCoord[_LinearPoint, _LinearBody, _LinearRefBody, _LinearCoordFrame]:
+        """The spatial acceleration from the classical acceleration of e|C, the angular acceleration and the twist at e: [a - w x v; alpha]."""
+    def classical(self, twist: TwistCoord[_Point, _Body, _RefBody, _CoordFrame]) -> LinearAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The classical acceleration of the material point e|C, given the twist at e: a' + w x v. (There is no linear(): a' is not the acceleration of a point.)"""
+    def angular(self) -> AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]:
+        """The angular acceleration part."""
+    def __add__(self, other: SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The sum of two estimates of the same relation: x + x_other."""
+    def __sub__(self, other: SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The difference of two estimates of the same relation."""
+    def __mul__(self, factor: _Factor) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The relation scaled by a real factor k (or a batch of them)."""
+    def __rmul__(self, factor: _Factor) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """k * x: the relation scaled by a real factor k (or a batch)."""
+    def __truediv__(self, factor: _Factor) -> SpatialAccelerationCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The relation divided by a non-zero real factor k."""
+
+
+class SpecificForce(Generic[_Point, _Body, _RefBody]):
+    """Specific force at point|body w.r.t. the inertial body ref_body."""
+    @overload
+    def __init__(self: SpecificForce[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
+    @overload
+    def __init__(self: SpecificForce[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def point(self) -> _Point: ...
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def names(self) -> tuple[_Point, _Body, _RefBody]: ...
+    def change_point(self, position: Position[_PositionPoint, _Body, _Point, _Body], angular_velocity: AngularVelocity[_Body, _RefBody], angular_acceleration: AngularAcceleration[_Body, _RefBody]) -> SpecificForce[_PositionPoint, _Body, _RefBody]:
+        """Move the point from e|C to e2|C (an IMU's lever arm), given the position of e2|C w.r.t. e|C and the angular velocity and acceleration of C w.r.t. W: f + alpha x p + w x (w x p) (gravity is uniform)."""
+
+
+class SpecificForceCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
+    """Specific force at point|body w.r.t. the inertial body ref_body, in coordinate frame [coord_frame]; numbers (3,): f = a - g: what an accelerometer reads."""
+    @overload
+    def __init__(self: SpecificForceCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
+    @overload
+    def __init__(self: SpecificForceCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def point(self) -> _Point: ...
+    @property
+    def body(self) -> _Body: ...
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def coord_frame(self) -> _CoordFrame: ...
+    @property
+    def names(self) -> tuple[_Point, _Body, _RefBody, _CoordFrame]: ...
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> NDArray[np.float64]: ...
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The leading axes of the numbers: () for a single relation, (N,) for N."""
+    def __len__(self) -> int:
+        """The length of the first batch axis; TypeError for a single relation."""
+    def __bool__(self) -> bool: ...
+    def __getitem__(self, index: Any) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """An element or a sub-batch, with the same names."""
+    def __iter__(self) -> Iterator[SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]]:
+        """The elements along the first batch axis, with the same names."""
+    def isclose(self, other: SpecificForceCoord[Any, Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """Same class and names, numbers within a tolerance (an array for batches)."""
+    def allclose(self, other: SpecificForceCoord[Any, Any, Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """isclose for every relation of the batches: one bool."""
+    def change_point(self, position: PositionCoord[_PositionPoint, _Body, _Point, _Body, _CoordFrame], angular_velocity: AngularVelocityCoord[_Body, _RefBody, _CoordFrame], angular_acceleration: AngularAccelerationCoord[_Body, _RefBody, _CoordFrame]) -> SpecificForceCoord[_PositionPoint, _Body, _RefBody, _CoordFrame]:
+        """Move the point from e|C to e2|C (an IMU's lever arm), given the position of e2|C w.r.t. e|C and the angular velocity and acceleration of C w.r.t. W: f + alpha x p + w x (w x p) (gravity is uniform)."""
+    def change_coordinate_frame(self, orientation: OrientationCoord[_CoordFrame, _OrientationBody, _OrientationRefOrientationFrame, _OrientationRefBody, _OrientationCoordFrame]) -> SpecificForceCoord[_Point, _Body, _RefBody, _OrientationRefOrientationFrame]:
+        """Express the same relation in another coordinate frame [s], given the orientation of the current coordinate frame w.r.t. [s]. Instantaneous: no body constraint."""
+    def __add__(self, other: SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The sum of two estimates of the same relation: x + x_other."""
+    def __sub__(self, other: SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The difference of two estimates of the same relation."""
+    def __mul__(self, factor: _Factor) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The relation scaled by a real factor k (or a batch of them)."""
+    def __rmul__(self, factor: _Factor) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """k * x: the relation scaled by a real factor k (or a batch)."""
+    def __truediv__(self, factor: _Factor) -> SpecificForceCoord[_Point, _Body, _RefBody, _CoordFrame]:
+        """The relation divided by a non-zero real factor k."""
+
+
+class Gravity(Generic[_RefBody]):
+    """Gravity of ref_body."""
+    @overload
+    def __init__(self: Gravity[_LitRefBody], ref_body: _LitRefBody) -> None: ...
+    @overload
+    def __init__(self: Gravity[Any], ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def names(self) -> tuple[_RefBody]: ...
+
+
+class GravityCoord(Generic[_RefBody, _CoordFrame]):
+    """Gravity of ref_body, in coordinate frame [coord_frame]; numbers (3,): g."""
+    @overload
+    def __init__(self: GravityCoord[_LitRefBody, _LitCoordFrame], ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
+    @overload
+    def __init__(self: GravityCoord[Any, Any], ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @property
+    def ref_body(self) -> _RefBody: ...
+    @property
+    def coord_frame(self) -> _CoordFrame: ...
+    @property
+    def names(self) -> tuple[_RefBody, _CoordFrame]: ...
+    def __array__(self, dtype: DTypeLike | None = None, copy: bool | None = None) -> NDArray[np.float64]: ...
+    @property
+    def batch_shape(self) -> tuple[int, ...]:
+        """The leading axes of the numbers: () for a single relation, (N,) for N."""
+    def __len__(self) -> int:
+        """The length of the first batch axis; TypeError for a single relation."""
+    def __bool__(self) -> bool: ...
+    def __getitem__(self, index: Any) -> GravityCoord[_RefBody, _CoordFrame]:
+        """An element or a sub-batch, with the same names."""
+    def __iter__(self) -> Iterator[GravityCoord[_RefBody, _CoordFrame]]:
+        """The elements along the first batch axis, with the same names."""
+    def isclose(self, other: GravityCoord[Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """Same class and names, numbers within a tolerance (an array for batches)."""
+    def allclose(self, other: GravityCoord[Any, Any], *, rtol: float = ..., atol: float = ...) -> bool:
+        """isclose for every relation of the batches: one bool."""
+    def change_coordinate_frame(self, orientation: OrientationCoord[_CoordFrame, _OrientationBody, _OrientationRefOrientationFrame, _OrientationRefBody, _OrientationCoordFrame]) -> GravityCoord[_RefBody, _OrientationRefOrientationFrame]:
+        """Express the same relation in another coordinate frame [s], given the orientation of the current coordinate frame w.r.t. [s]. Instantaneous: no body constraint."""
+    def __add__(self, other: GravityCoord[_RefBody, _CoordFrame]) -> GravityCoord[_RefBody, _CoordFrame]:
+        """The sum of two estimates of the same relation: x + x_other."""
+    def __sub__(self, other: GravityCoord[_RefBody, _CoordFrame]) -> GravityCoord[_RefBody, _CoordFrame]:
+        """The difference of two estimates of the same relation."""
+    def __mul__(self, factor: _Factor) -> GravityCoord[_RefBody, _CoordFrame]:
+        """The relation scaled by a real factor k (or a batch of them)."""
+    def __rmul__(self, factor: _Factor) -> GravityCoord[_RefBody, _CoordFrame]:
+        """k * x: the relation scaled by a real factor k (or a batch)."""
+    def __truediv__(self, factor: _Factor) -> GravityCoord[_RefBody, _CoordFrame]:
+        """The relation divided by a non-zero real factor k."""
+
 from collections.abc import Iterable, Mapping, Sequence
 
 
@@ -1133,3 +1510,13 @@ AnyTorque: TypeAlias = Torque[Any, Any, Any]
 AnyTorqueCoord: TypeAlias = TorqueCoord[Any, Any, Any, Any]
 AnyWrench: TypeAlias = Wrench[Any, Any, Any]
 AnyWrenchCoord: TypeAlias = WrenchCoord[Any, Any, Any, Any]
+AnyAngularAcceleration: TypeAlias = AngularAcceleration[Any, Any]
+AnyAngularAccelerationCoord: TypeAlias = AngularAccelerationCoord[Any, Any, Any]
+AnyLinearAcceleration: TypeAlias = LinearAcceleration[Any, Any, Any]
+AnyLinearAccelerationCoord: TypeAlias = LinearAccelerationCoord[Any, Any, Any, Any]
+AnySpatialAcceleration: TypeAlias = SpatialAcceleration[Any, Any, Any]
+AnySpatialAccelerationCoord: TypeAlias = SpatialAccelerationCoord[Any, Any, Any, Any]
+AnySpecificForce: TypeAlias = SpecificForce[Any, Any, Any]
+AnySpecificForceCoord: TypeAlias = SpecificForceCoord[Any, Any, Any, Any]
+AnyGravity: TypeAlias = Gravity[Any]
+AnyGravityCoord: TypeAlias = GravityCoord[Any, Any]

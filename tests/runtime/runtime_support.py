@@ -36,6 +36,14 @@ CATEGORY = {
     "ref_body": "body",
 }
 PREFIX = {"point": "p", "frame": "f", "body": "B"}
+#: The relations of dynamics.md, whose numbers the world's accelerations give.
+ACCELERATION_KINDS = (
+    "AngularAccelerationCoord",
+    "LinearAccelerationCoord",
+    "SpatialAccelerationCoord",
+    "SpecificForceCoord",
+    "GravityCoord",
+)
 
 
 def cls(name: str) -> type[Any]:
@@ -57,6 +65,8 @@ class World:
         self._frames: dict[str, np.ndarray] = {}
         self._bodies: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
         self._loads: dict[tuple[str, str], tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self._accelerations: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+        self._gravity: dict[str, np.ndarray] = {}
 
     def x(self, point: str) -> np.ndarray:
         """World location of a point."""
@@ -124,7 +134,55 @@ class World:
             force = self.numbers("ForceCoord", names[1:])
             torque = self.numbers("TorqueCoord", names)
             return np.concatenate((force, torque))
+        if kind in ACCELERATION_KINDS:
+            vector = self.acceleration_numbers(kind, n)
+            return (to_coord @ vector.reshape(-1, 3).T).T.reshape(-1)
         raise KeyError(kind)
+
+    # ---------------------------------------------------------- accelerations
+
+    def acceleration(self, body: str) -> tuple[np.ndarray, np.ndarray]:
+        """(acceleration of the origin, angular acceleration), w.r.t. the world, in it."""
+        if body not in self._accelerations:
+            self._accelerations[body] = tuple(self.rng.normal(size=(2, 3)))  # type: ignore[assignment]
+        return self._accelerations[body]
+
+    def gravity(self, body: str) -> np.ndarray:
+        """The gravity of ``body`` (a uniform field), in the world."""
+        if body not in self._gravity:
+            self._gravity[body] = self.rng.normal(size=3) * 9.81
+        return self._gravity[body]
+
+    def point_acceleration(self, body: str, x: np.ndarray) -> np.ndarray:
+        """World acceleration of the point of ``body`` at world location ``x``."""
+        origin, _, omega = self.motion(body)
+        a, alpha = self.acceleration(body)
+        r = x - origin
+        return a + np.cross(alpha, r) + np.cross(omega, np.cross(omega, r))
+
+    def acceleration_numbers(self, kind: str, n: dict[str, str]) -> np.ndarray:
+        """An acceleration relation in the world's axes, from the definitions: derivatives
+        taken in the reference body D (a_rel = a_C - a_D - 2 w_D x v_rel)."""
+        if kind == "GravityCoord":
+            return self.gravity(n["ref_body"])
+        body, ref = n["body"], n["ref_body"]
+        w_d = self.motion(ref)[2]
+        w_rel = self.motion(body)[2] - w_d
+        alpha_rel = self.acceleration(body)[1] - self.acceleration(ref)[1] - np.cross(w_d, w_rel)
+        if kind == "AngularAccelerationCoord":
+            return alpha_rel
+        x = self.x(n["point"])
+        v_rel = self.point_velocity(body, x) - self.point_velocity(ref, x)
+        a_rel = (
+            self.point_acceleration(body, x)
+            - self.point_acceleration(ref, x)
+            - 2.0 * np.cross(w_d, v_rel)
+        )
+        if kind == "LinearAccelerationCoord":
+            return a_rel
+        if kind == "SpecificForceCoord":
+            return a_rel - self.gravity(ref)
+        return np.concatenate((a_rel - np.cross(w_rel, v_rel), alpha_rel))  # spatial
 
     def power(self, body: str, ref_body: str) -> float:
         """Power of the load of ref_body on body, for the motion of body w.r.t. ref_body."""

@@ -27,7 +27,7 @@ from hypothesis import strategies as st
 from runtime_support import ALL_OPERATIONS, World, broken_names, cls, op_id, valid_names
 
 import geotypes
-from geotypes import SemanticError, rules
+from geotypes import SemanticError, _relation, rules
 
 #: Kernels whose compiled maths is the Python path's, operation for operation (no BLAS).
 EXACT = {
@@ -104,6 +104,7 @@ def test_the_accelerator_runs_every_operation_it_has_a_kernel_for() -> None:
         if not op.forms
         and all(p.is_relation for p in op.params)
         and (op.kernel in _accel.KERNELS or op.kernel is None)
+        and len(op.operands) <= _relation._ACCEL_MAX_OPERANDS  # compose of accelerations: 4
         and not is_accelerated(op)
     ]
     assert missing == []

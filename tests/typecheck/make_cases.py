@@ -34,6 +34,11 @@ NUMBERS = {
     "ForceCoord": "[1.0, 2.0, 3.0]",
     "TorqueCoord": "[0.3, 0.2, 0.1]",
     "WrenchCoord": "[1.0, 2.0, 3.0, 0.3, 0.2, 0.1]",
+    "AngularAccelerationCoord": "[0.2, 0.1, 0.3]",
+    "LinearAccelerationCoord": "[0.5, 0.4, 0.6]",
+    "SpatialAccelerationCoord": "[0.5, 0.4, 0.6, 0.2, 0.1, 0.3]",
+    "SpecificForceCoord": "[0.1, 0.2, 9.8]",
+    "GravityCoord": "[0.0, 0.0, -9.81]",
 }
 
 FRESH = {"point": "q", "body": "Q", "orientation_frame": "w", "coord": "w"}
@@ -211,6 +216,8 @@ def case_file(row: oracle.Row) -> str:
         out.append(f'    # N: Revealed type is "{revealed}"')
         out.append(f"    reveal_type({_call(form_row)})")
     kinds_of = {name: p.kind for name, p in row.args}
+    if row.subject is not None:  # the subject on the given side (dynamics.md's gravity)
+        kinds_of["self"] = row.subject.kind
     for (g_op, g_slot), _ in oracle.constraints(row):
         kind = kinds_of[g_op]
         slots = oracle.SLOTS[kind]
