@@ -192,6 +192,14 @@ def _setup(row: oracle.Row, names: dict[str, tuple[str, ...]]) -> list[str]:
     return lines
 
 
+def _import(names: list[str]) -> str:
+    """``from geotypes import ...``, one name a line when it is too long for one line."""
+    line = f"from geotypes import {', '.join(names)}"
+    if len(line) <= 100:
+        return line
+    return "from geotypes import (\n" + "".join(f"    {name},\n" for name in names) + ")"
+
+
 def case_file(row: oracle.Row) -> str:
     label = f"{row.owner}.{row.name}"
     kinds = {row.owner} | {p.kind for _, p in row.args}
@@ -200,7 +208,7 @@ def case_file(row: oracle.Row) -> str:
         "",
         "from typing_extensions import reveal_type",
         "",
-        f"from geotypes import {', '.join(sorted(kinds))}",
+        _import(sorted(kinds)),
         "",
         "",
         "def correct() -> None:",

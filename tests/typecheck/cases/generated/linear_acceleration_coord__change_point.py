@@ -2,7 +2,12 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import AngularAccelerationCoord, AngularVelocityCoord, LinearAccelerationCoord, PositionCoord
+from geotypes import (
+    AngularAccelerationCoord,
+    AngularVelocityCoord,
+    LinearAccelerationCoord,
+    PositionCoord,
+)
 
 
 def correct() -> None:

@@ -2,7 +2,12 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import AngularAccelerationCoord, LinearAccelerationCoord, SpatialAccelerationCoord, TwistCoord
+from geotypes import (
+    AngularAccelerationCoord,
+    LinearAccelerationCoord,
+    SpatialAccelerationCoord,
+    TwistCoord,
+)
 
 
 def correct() -> None:

@@ -2,7 +2,12 @@
 
 from typing_extensions import reveal_type
 
-from geotypes import AngularAccelerationCoord, AngularVelocityCoord, PositionCoord, SpecificForceCoord
+from geotypes import (
+    AngularAccelerationCoord,
+    AngularVelocityCoord,
+    PositionCoord,
+    SpecificForceCoord,
+)
 
 
 def correct() -> None:
