@@ -1463,6 +1463,21 @@ class RelationGraph:
     @overload
     def wrench(self, point: str, body: str, ref_body: str, coord_frame: str) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
+    @overload
+    def angular_acceleration(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def angular_acceleration(self, body: str, ref_body: str, coord_frame: str) -> AngularAccelerationCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular acceleration of body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
+    @overload
+    def linear_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def linear_acceleration(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear (classical) acceleration of point|body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
+    @overload
+    def spatial_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def spatial_acceleration(self, point: str, body: str, ref_body: str, coord_frame: str) -> SpatialAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The spatial acceleration of body w.r.t. ref_body, reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
     def plan(self, kind: str, *names: str, **named: str) -> Any:
         """The derivation of a query, as names-only steps."""
     def derivable(self, kind: str, *names: str, **named: str) -> bool:

@@ -127,7 +127,15 @@ class Drawing:
             if family == "Pose":
                 frames = rel.slot("orientation_frame"), rel.slot("ref_orientation_frame")
                 label += f" [{frames[0]}] w.r.t. [{frames[1]}]"
-            elif family in ("Twist", "Wrench", "Torque", "LinearVelocity"):
+            elif family in (
+                "Twist",
+                "Wrench",
+                "Torque",
+                "LinearVelocity",
+                "LinearAcceleration",
+                "SpatialAcceleration",
+                "SpecificForce",
+            ):
                 label += f" at {rel.slot('point')}"
             if coord is not None and family not in ("Pose", "Orientation"):
                 label += f" in [{coord}]"
@@ -143,8 +151,9 @@ class Drawing:
                     frame_node(rel.slot("orientation_frame")),
                     frame_node(rel.slot("ref_orientation_frame")),
                 )
-            else:
-                ends = (body_node(rel.slot("body")), body_node(rel.slot("ref_body")))
+            else:  # gravity, of one body: a loop on it
+                body = rel.get("body") or rel.slot("ref_body")
+                ends = (body_node(body), body_node(rel.slot("ref_body")))
             if coord is not None:
                 frame_node(coord)
             style = "solid" if entry.static else "dashed"

@@ -58,6 +58,10 @@ KINDS: dict[str, str] = {
     "force": "Force",
     "torque": "Torque",
     "wrench": "Wrench",
+    # accelerations (dynamics.md): derived in _accelerations
+    "angular_acceleration": "AngularAcceleration",
+    "linear_acceleration": "LinearAcceleration",
+    "spatial_acceleration": "SpatialAcceleration",
 }
 
 #: The pseudo-kind of a ``rigid()`` declaration: a zero twist between two bodies.
@@ -479,7 +483,9 @@ class Planner:
 
     def derivation(self, rel: Rel) -> Plan | None:
         """The cheapest derivation of ``rel`` from the stored relations, or None."""
-        kind = next(k for k, v in KINDS.items() if v == _family(rel.kind))
+        kind = next((k for k, v in KINDS.items() if v == _family(rel.kind)), None)
+        if kind is None:  # gravity, specific force: stored, never derived
+            return None
         self._needed = []
         try:
             return _emit(getattr(self, "_" + kind)(rel), rel)
@@ -999,6 +1005,23 @@ class Planner:
             raise _NoPath()
         return min(candidates, key=lambda f: (f.cost, f.newest))
 
+    # ------------------------------------------------- accelerations
+
+    def _angular_acceleration(self, rel: Rel) -> Frag:
+        from geotypes.graph._accelerations import derive
+
+        return derive(self, "AngularAcceleration", rel)
+
+    def _linear_acceleration(self, rel: Rel) -> Frag:
+        from geotypes.graph._accelerations import derive
+
+        return derive(self, "LinearAcceleration", rel)
+
+    def _spatial_acceleration(self, rel: Rel) -> Frag:
+        from geotypes.graph._accelerations import derive
+
+        return derive(self, "SpatialAcceleration", rel)
+
     # ---------------------------------------------- forces, torques, wrenches
 
     def _pair(self, rel: Rel, families: tuple[str, ...]) -> Iterator[Frag]:
@@ -1089,6 +1112,8 @@ def _is_self(rel: Rel) -> bool:
             rel.slot("ref_point"),
             rel.slot("ref_orientation_frame"),
         )
+    if rel.get("body") is None:  # gravity: of one body
+        return False
     return rel.slot("body") == rel.slot("ref_body")
 
 
@@ -1115,6 +1140,9 @@ _DOMAIN: Mapping[str, str] = {
     "force": "contact",
     "torque": "contact",
     "wrench": "contact",
+    "angular_acceleration": "acceleration",
+    "linear_acceleration": "acceleration",
+    "spatial_acceleration": "acceleration",
 }
 
 #: Which stored families connect which slots, per domain.
@@ -1123,4 +1151,8 @@ _DOMAIN_EDGES: Mapping[str, tuple[tuple[str, ...], tuple[str, str]]] = {
     "orientation frame": (("Orientation", "Pose"), ("orientation_frame", "ref_orientation_frame")),
     "body": (("Twist", "AngularVelocity", "LinearVelocity", RIGID), ("body", "ref_body")),
     "contact": (("Force", "Torque", "Wrench"), ("body", "ref_body")),
+    "acceleration": (
+        ("AngularAcceleration", "LinearAcceleration", "SpatialAcceleration"),
+        ("body", "ref_body"),
+    ),
 }

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from geotypes import _relations, rules
+from geotypes import _hints, _relations, rules
 from geotypes._relation import CoordRelation, Relation
 from geotypes.graph import _plan
 from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
@@ -88,11 +88,13 @@ def _semantic(rel: Rel) -> Rel:
     return Rel(row.coordinate_of, names)
 
 
-def _inverse(rel: Rel) -> Rel:
-    """The semantics of the inverse (the table's ``inverse`` row)."""
+def _inverse(rel: Rel) -> Rel | None:
+    """The semantics of the inverse (the table's ``inverse`` row), None if it has none
+    (gravity); names only, so an inverse with arguments (a classical acceleration's) too."""
     if rel.kind == RIGID:
         return Rel(RIGID, (rel.names[1], rel.names[0]))
-    return _plan.apply((rel.kind, "inverse"), [rel])
+    names = _hints.inverse_names(rel.kind, rel.names)
+    return None if names is None else Rel(rel.kind, names)
 
 
 def _check_name(operation: str, slot: str, name: object) -> str:
@@ -290,7 +292,7 @@ class RelationGraph:
             )
         semantic = _semantic(rel)
         for key, how in ((semantic, ""), (_inverse(semantic), " as its inverse")):
-            if key in self._keys:
+            if key is not None and key in self._keys:
                 stored = self._cite(self._keys[key])
                 raise GraphDuplicateError(
                     rules.format_graph(
