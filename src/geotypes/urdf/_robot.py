@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from geotypes import PoseCoord, TwistCoord, _relation, _validate
+from geotypes import PoseCoord, SpatialAccelerationCoord, TwistCoord, _relation, _validate
 from geotypes.urdf._kinematics import Kinematics, adjoint, check_shape, inverse
 from geotypes.urdf._model import (
     FREE_TYPES,
@@ -372,6 +372,25 @@ class UrdfModel:
             TwistCoord, (link, link, ref_link, link), np.broadcast_to(numbers, (*batch, 6)).copy()
         )
         return result
+
+    # ------------------------------------------------------------ accelerations
+
+    def joint_accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord]:
+        """One spatial acceleration per joint, child w.r.t. parent (``_accelerations``)."""
+        from geotypes.urdf import _accelerations
+
+        return _accelerations.joint_accelerations(self, q, dq, ddq)
+
+    def accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord]:
+        """Each link's spatial acceleration w.r.t. the root link, at its origin, in its
+        frame, derived by the graph (``_accelerations``); by link name."""
+        from geotypes.urdf import _accelerations
+
+        return _accelerations.accelerations(self, q, dq, ddq)
 
     # -------------------------------------------------------------------- graph
 

@@ -13,7 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from typing_extensions import LiteralString, TypeAlias
 
-from geotypes import PoseCoord, RelationGraph, TwistCoord
+from geotypes import PoseCoord, RelationGraph, SpatialAccelerationCoord, TwistCoord
 
 __all__ = [
     "Joint",
@@ -117,6 +117,13 @@ class UrdfModel:
         free: Mapping[str, object] | None = None,
     ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
         """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    def joint_accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord[Any, Any, Any, Any]]: ...
+    def accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord[Any, Any, Any, Any]]:
+        """Each link's spatial acceleration w.r.t. the root link, at its origin, in its frame."""
     def graph(
         self,
         q: JointValues,
