@@ -9,7 +9,10 @@ documented semantics, and relations become messages of a class you give:
   ``header.frame_id``, the twist (of the child w.r.t. the parent, at the child's
   origin) in ``child_frame_id``;
 - ``TwistStamped`` / ``WrenchStamped`` <-> ``TwistCoord`` / ``WrenchCoord`` in
-  ``header.frame_id``, about its origin; the caller names the bodies.
+  ``header.frame_id``, about its origin; the caller names the bodies;
+- ``Imu`` <-> (``OrientationCoord``, ``AngularVelocityCoord``, ``SpecificForceCoord``),
+  REP 145, in the sensor's frame; ``AccelStamped`` only with ``kind="classical"`` or
+  ``kind="spatial"`` and a point (``_imu``).
 
 A tf frame ``F`` is body ``F`` with point ``F`` and orientation frame ``F``;
 quaternions are the messages' ``x, y, z, w`` fields (scalar last); stamps are
@@ -29,6 +32,13 @@ from geotypes.ros._bag import (
     read_wrenches,
     write_bag,
 )
+from geotypes.ros._imu import (
+    ImuReading,
+    from_accel_stamped,
+    from_imu,
+    to_accel_stamped,
+    to_imu,
+)
 from geotypes.ros._messages import (
     RosError,
     field_class,
@@ -46,10 +56,13 @@ from geotypes.ros._messages import (
 )
 
 __all__ = [
+    "ImuReading",
     "RosError",
     "Stamped",
     "TfRecord",
     "field_class",
+    "from_accel_stamped",
+    "from_imu",
     "from_odometry",
     "from_pose_stamped",
     "from_transform_stamped",
@@ -60,6 +73,8 @@ __all__ = [
     "read_tf",
     "read_wrenches",
     "stamp_of",
+    "to_accel_stamped",
+    "to_imu",
     "to_odometry",
     "to_pose_stamped",
     "to_transform_stamped",
