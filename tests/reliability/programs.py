@@ -121,6 +121,11 @@ from geotypes import (
     LinearVelocityCoord, Orientation, OrientationCoord, Pose, PoseCoord, Position,
     PositionCoord, SemanticError, Torque, TorqueCoord, Twist, TwistCoord, Wrench, WrenchCoord,
 )
+from geotypes import (  # accelerations (dynamics.md)
+    AngularAcceleration, AngularAccelerationCoord, Gravity, GravityCoord, LinearAcceleration,
+    LinearAccelerationCoord, SpatialAcceleration, SpatialAccelerationCoord, SpecificForce,
+    SpecificForceCoord,
+)
 
 if TYPE_CHECKING:
     from typing_extensions import reveal_type
