@@ -30,7 +30,11 @@ from geotypes._validate import EXACT_ROTATION
 from tests import oracle
 from tests.reliability.test_laws import COORD_KINDS, LEADS, make, numbers
 
-NAMES = {kind: oracle.row(kind, "inverse").subject.letters for kind in COORD_KINDS}  # type: ignore[union-attr]
+#: Each kind's letters: those of the subject of its first row (gravity has no inverse).
+NAMES = {
+    kind: next(r.subject.letters for r in oracle.COORDINATE_ROWS if r.owner == kind and r.subject)
+    for kind in COORD_KINDS
+}
 
 
 def _variants(good: np.ndarray, kind: str) -> dict[str, object]:

@@ -23,7 +23,11 @@ from geotypes import ROTATION_TOLERANCE
 from tests import oracle
 
 COORD_KINDS = [k for k in oracle.SLOTS if k.endswith("Coord")]
-COMPOSABLE = [r.owner for r in oracle.COORDINATE_ROWS if r.name == "compose"]
+#: compose(other) of two relations (an acceleration's compose also takes its velocities:
+#: its laws are in tests/runtime/test_runtime_accelerations.py)
+COMPOSABLE = [r.owner for r in oracle.COORDINATE_ROWS if r.name == "compose" and len(r.args) == 1]
+#: an inverse without arguments (a classical acceleration's takes its velocities)
+INVERTIBLE = [r.owner for r in oracle.COORDINATE_ROWS if r.name == "inverse" and not r.args]
 ROTATABLE = [r.owner for r in oracle.COORDINATE_ROWS if r.name == "change_coordinate_frame"]
 SHAPES = {
     "PositionCoord": (3,),
@@ -33,6 +37,11 @@ SHAPES = {
     "TorqueCoord": (3,),
     "TwistCoord": (6,),
     "WrenchCoord": (6,),
+    "AngularAccelerationCoord": (3,),
+    "LinearAccelerationCoord": (3,),
+    "SpatialAccelerationCoord": (6,),
+    "SpecificForceCoord": (3,),
+    "GravityCoord": (3,),
 }
 
 
@@ -101,7 +110,7 @@ def _proper(r: np.ndarray) -> None:
 
 
 @pytest.mark.parametrize("lead", LEADS)
-@pytest.mark.parametrize("kind", COORD_KINDS)
+@pytest.mark.parametrize("kind", INVERTIBLE)
 @settings(max_examples=15, deadline=None)
 @given(seed=SEEDS, scale=SCALES)
 def test_inverse_of_inverse_is_the_identity(
