@@ -140,6 +140,8 @@ def kind_hints(operation: rules.Operation, operand: str, got: str) -> list[str]:
         return []
 
     def converts(source: str, target: str) -> list[rules.Operation]:
+        """A method of ``source`` giving a ``target``, or a class method of ``target``
+        building one from a ``source`` (its first argument)."""
         return [
             op
             for op in rules.OPERATIONS.values()
@@ -147,7 +149,7 @@ def kind_hints(operation: rules.Operation, operand: str, got: str) -> list[str]:
             and not op.is_operator
             and (
                 (op.owner == source and not op.classmethod)
-                or (op.owner == target and op.classmethod and source in (p.kind for p in op.params))
+                or (op.owner == target and op.classmethod and op.relation_params[0].kind == source)
             )
         ]
 

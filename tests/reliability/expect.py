@@ -74,6 +74,55 @@ def kind_error(row: oracle.Row, operand: str, given: str) -> Message:
     return Message("geo-kind", f"{label(row)}: the {role} must be {article} {want}, given {given}")
 
 
+#: The acceleration families (dynamics.md): a wrong kind between two of them is hinted at.
+_ACCELERATIONS = {
+    "AngularAcceleration",
+    "LinearAcceleration",
+    "SpatialAcceleration",
+    "SpecificForce",
+    "Gravity",
+}
+
+
+def kind_hints(row: oracle.Row, operand: str, given: str) -> list[str]:
+    """The notes of a wrong kind between two acceleration kinds: the contract's
+    conversions of one into the other (a method of the given kind, or a class method of
+    the wanted one whose first argument is of the given kind), then the other way."""
+    want = kinds(row)[operand]
+    if given == want or not {given.removesuffix("Coord"), want.removesuffix("Coord")} <= (
+        _ACCELERATIONS
+    ):
+        return []
+
+    def conversions(source: str, target: str) -> list[oracle.Row]:
+        return [
+            r
+            for r in oracle.ROWS
+            if r.result is not None
+            and r.result.kind == target
+            and r.name not in oracle.OPERATORS
+            and (
+                (r.owner == source and r.subject is not None)
+                or (r.owner == target and r.subject is None and r.args[0][1].kind == source)
+            )
+        ]
+
+    def call(r: oracle.Row) -> str:
+        return f"{r.owner}.{r.name}({', '.join(name for name, _ in r.args)})"
+
+    def article(word: str) -> str:
+        return "an" if word[0] in "AEIOU" else "a"
+
+    notes = [
+        f"hint: {article(given)} {given} is not {article(want)} {want}: {call(r)} "
+        + ("gives one" if r.owner == given else "builds one from it")
+        for r in conversions(given, want)
+    ]
+    return notes + [
+        f"hint: {call(r)} converts the other way round" for r in conversions(want, given)
+    ]
+
+
 def pinned_error(kind: str, ref_frame: str, coord_frame: str) -> Message:
     """An orientation or pose not expressed in its reference orientation frame."""
     return Message(

@@ -347,6 +347,7 @@ class LiteralProgram(Builder):
                 refs[victim] = self.c.choice(list(NOT_RELATIONS))
                 shown = NOT_RELATIONS[refs[victim]]
             line.static = [expect.kind_error(row, victim, shown)]
+            line.notes = expect.kind_hints(row, victim, shown)
             line.runtime = frozenset(line.static)
         else:
             line.static = expect.violations(row, names)
