@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 
 from mypy.checker import TypeChecker
-from mypy.errorcodes import ARG_TYPE, MISC
+from mypy.errorcodes import ARG_TYPE, CALL_ARG, MISC
 from mypy.maptype import map_instance_to_supertype
 from mypy.nodes import CallExpr, Context, Expression, MemberExpr
 from mypy.plugin import (
@@ -251,8 +251,9 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
         kind = op.operand_kind(operand)
         if operand not in site.types:  # a missing argument: mypy reports it
             explained = format_missing_arguments(op)
-            if explained is not None:  # and the table says why it is needed
-                _note(ctx, explained, ctx.context)
+            if explained is not None:  # the table says why they are needed: its text instead
+                withdraw(ctx.api, [ctx.context], CALL_ARG, "Missing positional argument")
+                ctx.api.fail(explained, ctx.context, code=KIND)
             return AnyType(TypeOfAny.from_error)
         try:
             per_operand[operand] = _relation_views(site.types[operand], kind)

@@ -1,11 +1,14 @@
-"""RelationGraph's acceleration queries are typed from their literal names, like the others."""
+"""RelationGraph's acceleration queries are typed from their literal names, like the others.
+
+Static only: the graphs are empty (the runtime derivations: tests/graph).
+"""
 
 from typing_extensions import reveal_type
 
 from geotypes import AngularVelocityCoord, GravityCoord, RelationGraph
 
 
-def correct_queries() -> None:
+def static_queries() -> None:
     g = RelationGraph()
     # N: Revealed type is "geotypes.AngularAccelerationCoord[Literal['C'], Literal['E'], Literal['w']]"
     reveal_type(g.angular_acceleration("C", "E", "w"))
@@ -15,7 +18,7 @@ def correct_queries() -> None:
     reveal_type(g.spatial_acceleration(point="e", body="C", ref_body="E", coord_frame="w"))
 
 
-def broken_a_query_result_used_in_the_wrong_frame() -> None:
+def static_a_query_result_used_in_the_wrong_frame() -> None:
     g = RelationGraph()
     a = g.linear_acceleration("imu", "Base", "World", "base")
     # E[geo-coord-frame]: LinearAccelerationCoord.specific_force: the coordinate frame of the subject must equal the coordinate frame of the argument (expected "world", given "base")

@@ -43,6 +43,10 @@ def broken_gravity_in_the_imu_frame() -> None:
     g_in_imu = GravityCoord("World", "imu", [0.0, 0.0, -9.81])
     # E[geo-coord-frame]: LinearAccelerationCoord.from_specific_force: the coordinate frame of the argument 'gravity' must equal the coordinate frame of the argument 'specific_force' (expected "base", given "imu")
     LinearAccelerationCoord.from_specific_force(f, g_in_imu)
+
+
+def broken_gravity_subtracted_in_the_imu_frame() -> None:
+    g_in_imu = GravityCoord("World", "imu", [0.0, 0.0, -9.81])
     a = LinearAccelerationCoord("base", "Base", "World", "base", [0.0, 0.0, 0.0])
     # E[geo-coord-frame]: LinearAccelerationCoord.specific_force: the coordinate frame of the subject must equal the coordinate frame of the argument (expected "imu", given "base")
     a.specific_force(g_in_imu)
@@ -63,9 +67,13 @@ def broken_lever_arm_of_another_body() -> None:
     f.change_point(lever, w, alpha)
 
 
-def correct_and_broken_semantic_level() -> None:
+def correct_semantic_level() -> None:
     f = SpecificForce("imu", "Base", "World")
     # N: Revealed type is "geotypes.LinearAcceleration[Literal['imu'], Literal['Base'], Literal['World']]"
     reveal_type(LinearAcceleration.from_specific_force(f, Gravity("World")))
+
+
+def broken_semantic_level() -> None:
+    f = SpecificForce("imu", "Base", "World")
     # E[geo-body]: LinearAcceleration.from_specific_force: the reference body of the argument 'gravity' must equal the reference body of the argument 'specific_force' (expected "World", given "Moon")
     LinearAcceleration.from_specific_force(f, Gravity("Moon"))

@@ -61,7 +61,7 @@ def broken_acceleration_where_specific_force_is_expected() -> None:
     LinearAccelerationCoord.from_specific_force(a, a)
 
 
-def broken_no_linear_part() -> None:
+def static_no_linear_part() -> None:
     spatial = SpatialAccelerationCoord("e", "C", "D", "r", [0.5, 0.4, 0.6, 0.2, 0.1, 0.3])
     # E[attr-defined]: "SpatialAccelerationCoord[Literal['e'], Literal['C'], Literal['D'], Literal['r']]" has no attribute "linear"
     spatial.linear()
@@ -69,15 +69,19 @@ def broken_no_linear_part() -> None:
 
 def broken_inverse_without_velocities() -> None:
     a = LinearAccelerationCoord("e", "C", "D", "r", [0.5, 0.4, 0.6])
-    w = AngularVelocityCoord("C", "D", "r", [0.7, 0.8, 0.9])
-    # E[call-arg]: Missing positional arguments "angular_velocity", "velocity" in call to "inverse" of "LinearAccelerationCoord"
-    # N: LinearAccelerationCoord.inverse: the inverse of a classical acceleration is not its negation: it needs the angular velocity of the body w.r.t. the reference body and the velocity of the point (the Coriolis term 2 w x v): inverse(angular_velocity, velocity)
+    # E[geo-kind]: LinearAccelerationCoord.inverse: the inverse of a classical acceleration is not its negation: it needs the angular velocity of the body w.r.t. the reference body and the velocity of the point (the Coriolis term 2 w x v): inverse(angular_velocity, velocity)
     a.inverse()
-    # E[call-arg]: Missing positional argument "velocity" in call to "inverse" of "LinearAccelerationCoord"
-    # N: LinearAccelerationCoord.inverse: the inverse of a classical acceleration is not its negation: it needs the angular velocity of the body w.r.t. the reference body and the velocity of the point (the Coriolis term 2 w x v): inverse(angular_velocity, velocity)
+
+
+def broken_inverse_with_one_velocity() -> None:
+    a = LinearAccelerationCoord("e", "C", "D", "r", [0.5, 0.4, 0.6])
+    w = AngularVelocityCoord("C", "D", "r", [0.7, 0.8, 0.9])
+    # E[geo-kind]: LinearAccelerationCoord.inverse: the inverse of a classical acceleration is not its negation: it needs the angular velocity of the body w.r.t. the reference body and the velocity of the point (the Coriolis term 2 w x v): inverse(angular_velocity, velocity)
     a.inverse(w)
-    # E[call-arg]: Missing positional arguments "angular_velocity", "velocity" in call to "inverse" of "LinearAcceleration"
-    # N: LinearAcceleration.inverse: the inverse of a classical acceleration is not its negation: it needs the angular velocity of the body w.r.t. the reference body and the velocity of the point (the Coriolis term 2 w x v): inverse(angular_velocity, velocity)
+
+
+def broken_semantic_inverse_without_velocities() -> None:
+    # E[geo-kind]: LinearAcceleration.inverse: the inverse of a classical acceleration is not its negation: it needs the angular velocity of the body w.r.t. the reference body and the velocity of the point (the Coriolis term 2 w x v): inverse(angular_velocity, velocity)
     LinearAcceleration("e", "C", "D").inverse()
 
 
