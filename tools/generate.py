@@ -13,7 +13,7 @@ import argparse
 import inspect
 import re
 import sys
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,6 +29,7 @@ STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
 PY_TYPED = STUB_DIR / "py.typed"
 README = ROOT / "README.md"
+TIME_GUIDE = ROOT / "docs" / "time-guide.md"
 
 #: Extra constructors (class methods taking names then arrays), per class.
 ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -302,6 +303,7 @@ def stub_relation(relation: rules.Relation) -> list[str]:
         lines += constructor_overloads(
             relation, name, [f"{a}: ArrayLike" for a in arrays], classmethod=True
         )
+    lines += stub_of(relation)
     if relation.name in REPRESENTED:
         lines += stub_representations(relation, REPRESENTED[relation.name])
     for slot in relation.slots:
@@ -429,6 +431,76 @@ def stub_frame() -> list[str]:
     ]
 
 
+#: The LiteralString TypeVar of each Frame field ``of`` reads: (argument, field) -> TypeVar.
+FRAME_TYPEVARS = {
+    ("frame", "name"): literal_var("point"),
+    ("frame", "body"): literal_var("body"),
+    ("ref", "name"): literal_var("ref_point"),
+    ("ref", "body"): literal_var("ref_body"),
+    ("coord", "name"): literal_var("coord_frame"),
+}
+
+
+def frame_params(
+    mapping: rules.FrameMapping, variant: str, *, coord: bool
+) -> tuple[dict[str, str], list[str]]:
+    """The Frame parameters of ``of`` (or a query by frames) and the result's arguments.
+
+    ``variant`` ``literal``: each field read is its LiteralString TypeVar (pyright and
+    mypy keep the literals), a field not read is Any; ``str``: Any everywhere. With
+    ``coord`` False a ``default`` coordinate frame is the reference frame's.
+    """
+    sources = list(mapping.sources)
+    if mapping.coord == "default" and not coord:
+        sources = [("ref", "name") if src == ("coord", "name") else src for src in sources]
+    used = set(sources)
+    params: dict[str, str] = {}
+    operands = list(mapping.frames) + (["coord"] if coord else [])
+    for operand in operands:
+        fields = [
+            FRAME_TYPEVARS[(operand, field)]
+            if variant == "literal" and (operand, field) in used
+            else "Any"
+            for field in ("name", "body")
+        ]
+        params[operand] = f"Frame[{', '.join(fields)}]"
+    args = [FRAME_TYPEVARS[src] if variant == "literal" else "Any" for src in sources]
+    return params, args
+
+
+def _of_coord_variants(mapping: rules.FrameMapping) -> tuple[bool, ...]:
+    """Whether each literal overload of ``of`` takes ``coord=``: positions both ways."""
+    return {"default": (False, True), "required": (True,)}.get(mapping.coord, (False,))
+
+
+def stub_of(relation: rules.Relation) -> list[str]:
+    """``<relation>.of(frame, ref, [numbers], [coord=])``: the long form's names from frames."""
+    mapping = rules.FRAME_MAPPINGS[relation.name]
+    arrays = constructor_arrays(relation)
+    positional = [a for a in arrays if a != "*" and a.startswith("numbers")]
+    keywords = [a for a in arrays if a != "*" and not a.startswith("numbers")]
+    doc = f"The {relation.summary}, from frames: exactly the long form's names."
+    lines: list[str] = []
+    variants = [("literal", c) for c in _of_coord_variants(mapping)]
+    variants.append(("str", mapping.coord in ("default", "required")))
+    for variant, coord in variants:
+        frames, args = frame_params(mapping, variant, coord=coord)
+        params = ["cls", *(f"{o}: {frames[o]}" for o in mapping.frames), *positional]
+        named = [f"coord: {frames['coord']}"] if coord else []
+        if variant == "str" and mapping.coord == "default":
+            named = [f"coord: {frames['coord']} = ..."]
+        if named or keywords:
+            params += ["*", *named, *keywords]
+        sig = f"    def of({', '.join(params)}) -> {generic(relation.name, args)}:"
+        if variant == "literal":
+            sig += " ...  # pyright: ignore[reportOverlappingOverload]"
+        else:  # the last overload carries the docstring
+            sig += "  # type: ignore[overload-cannot-match]"
+        lines += ["    @overload", "    @classmethod", sig]
+    lines.append(f'        """{doc}"""')
+    return lines
+
+
 def stub_semantic_error() -> list[str]:
     """SemanticError, with the signature of ``geotypes._errors.SemanticError``."""
     cls = _errors.SemanticError
@@ -468,9 +540,38 @@ def stub_graph_query(method: str, relation: rules.Relation) -> list[str]:
         "    @overload",
         f"    def {method}(self, {params}) -> {exact}: ...",
         "    @overload",
-        f"    def {method}(self, {plain}) -> {loose}:  # type: ignore[overload-cannot-match]",
+        f"    def {method}(self, {plain}) -> {loose}: ...  # type: ignore[overload-cannot-match]",
+        *stub_graph_query_by_frames(method, relation),
         f'        """{doc}"""',
     ]
+
+
+def stub_graph_query_by_frames(
+    method: str, relation: rules.Relation, keywords: Sequence[str] = (), stamped: bool = False
+) -> list[str]:
+    """The query by frames (``graph.pose(tcp, base)``): the mapping of ``of``, the last
+    overload (which carries the docstring) Any in every slot. A temporal query adds its
+    ``keywords`` (``at=``, ...) and returns ``Stamped[...]``."""
+    mapping = rules.FRAME_MAPPINGS[relation.name]
+    lines: list[str] = []
+    variants = [("literal", c) for c in _of_coord_variants(mapping)]
+    variants.append(("str", mapping.coord in ("default", "required")))
+    for variant, coord in variants:
+        frames, args = frame_params(mapping, variant, coord=coord)
+        params = ["self", *(f"{o}: {frames[o]}" for o in mapping.frames), "/"]
+        if coord or keywords:
+            params.append("*")
+        if coord:
+            default = " = ..." if variant == "str" and mapping.coord == "default" else ""
+            params += [f"coord: {frames['coord']}{default}"]
+        params += list(keywords)
+        result = generic(relation.name, args)
+        if stamped:
+            result = f"Stamped[{result}]"
+        sig = f"    def {method}({', '.join(params)}) -> {result}:"
+        sig += " ..." if variant == "literal" else "  # type: ignore[overload-cannot-match]"
+        lines += ["    @overload", sig]
+    return lines
 
 
 def stub_graph() -> list[str]:
@@ -484,6 +585,10 @@ def stub_graph() -> list[str]:
         "    def __init__(",
         "        self, message: str, *, relation: str, residual: Mapping[str, float]",
         "    ) -> None: ...",
+        "",
+        "",
+        "# A name of a derivation's query, or a frame (its mapping as the queries').",
+        "_Name: TypeAlias = str | Frame[Any, Any]",
         "",
         "",
         "class RelationGraph:",
@@ -512,11 +617,11 @@ def stub_graph() -> list[str]:
     for method, name in GRAPH_QUERIES.items():
         lines += stub_graph_query(method, rules.RELATIONS[name])
     lines += [
-        "    def plan(self, kind: str, *names: str, **named: str) -> Any:",
+        "    def plan(self, kind: str, *names: _Name, **named: _Name) -> Any:",
         '        """The derivation of a query, as names-only steps."""',
-        "    def derivable(self, kind: str, *names: str, **named: str) -> bool:",
+        "    def derivable(self, kind: str, *names: _Name, **named: _Name) -> bool:",
         '        """Whether the query can be derived."""',
-        "    def explain(self, kind: str, *names: str, **named: str) -> str:",
+        "    def explain(self, kind: str, *names: _Name, **named: _Name) -> str:",
         '        """The derivation of a query as geotypes code that type-checks and runs."""',
         "    def check(self) -> list[Any]:",
         '        """Every diagnostic of the graph."""',
@@ -542,6 +647,150 @@ def stub_graph() -> list[str]:
     return lines
 
 
+#: TemporalRelationGraph's extra keywords per query (time.md): time travel for poses,
+#: declared estimates for velocities.
+TEMPORAL_EXTRA = {
+    "pose": ("source_at: _Stamps | None = None", "fixed_body: str | None = None"),
+    **dict.fromkeys(
+        ("linear_velocity", "angular_velocity", "twist"), ("estimate: Difference | None = None",)
+    ),
+}
+
+
+def stub_temporal_query(method: str, relation: rules.Relation) -> list[str]:
+    """A temporal query's overloads: as RelationGraph's, with ``at=``, wrapped in Stamped."""
+    pin = dict([relation.pinned]) if relation.pinned else {}
+    slots = [s for s in relation.slots if s not in pin]
+    literal = {slot: literal_var(pin.get(slot, slot)) for slot in relation.slots}
+    doc = f"The {relation.summary} at ``at`` (a stamp or N), as Stamped."
+    keywords = ", ".join(["*", "at: _Stamps", *TEMPORAL_EXTRA.get(method, ())])
+    params = ", ".join(f"{slot}: {literal[slot]}" for slot in slots)
+    plain = ", ".join(f"{slot}: str" for slot in slots)
+    exact = generic(relation.name, [literal[slot] for slot in relation.slots])
+    loose = generic(relation.name, ["Any"] * len(relation.slots))
+    by_frames = stub_graph_query_by_frames(
+        method, relation, ["at: _Stamps", *TEMPORAL_EXTRA.get(method, ())], stamped=True
+    )
+    return [
+        "    @overload",
+        f"    def {method}(self, {params}, {keywords}) -> Stamped[{exact}]: ...",
+        "    @overload",
+        f"    def {method}(  # type: ignore[overload-cannot-match]",
+        f"        self, {plain}, {keywords}",
+        f"    ) -> Stamped[{loose}]: ...",
+        *by_frames,
+        f'        """{doc}"""',
+    ]
+
+
+def stub_temporal() -> list[str]:
+    """Stamped, Difference, Readiness and TemporalRelationGraph (geotypes.graph._time)."""
+    lines = [
+        "# Integer nanoseconds: one stamp, or an integer array of N (a batch of N results).",
+        "_Stamps = int | np.integer[Any] | NDArray[np.integer[Any]] | Sequence[int]",
+        '_RelationT = TypeVar("_RelationT", covariant=True)',
+        "",
+        "",
+        "class Stamped(Generic[_RelationT]):",
+        '    """A relation and the stamps it holds at (None: static relations only)."""',
+        "    @property",
+        "    def relation(self) -> _RelationT: ...",
+        "    @property",
+        "    def stamp(self) -> int | NDArray[np.int64] | None: ...",
+        "    @property",
+        "    def source(self) -> str | None: ...",
+        "    def __init__(",
+        "        self, relation: _RelationT, stamp: Any, source: str | None = None",
+        "    ) -> None: ...",
+        "",
+        "",
+        "class TimeError(SemanticError):",
+        '    """A refusal of TemporalRelationGraph (geo-time-...), with structured fields."""',
+        "    relation: str | None",
+        "    requested: int | None",
+        "    oldest: int | None",
+        "    newest: int | None",
+        "    direction: str | None",
+        "    before: int | None",
+        "    after: int | None",
+        "    index: int | None",
+        "    stamp: int | None",
+        "    oldest_kept: int | None",
+        "    fixed_body: str | None",
+        "    path: tuple[str, ...] | None",
+        "    needed: str | None",
+        "    window: tuple[int, int] | None",
+        "    coord_frame: str | None",
+        "    value: object",
+        "    law: str | None",
+        "    allowed: tuple[str, ...] | None",
+        "",
+        "",
+        "class Difference:",
+        '    """A declared finite difference of stored poses over interval_ns."""',
+        "    @property",
+        "    def interval_ns(self) -> int: ...",
+        "    def __init__(self, interval_ns: int) -> None: ...",
+        "",
+        "",
+        "class Readiness:",
+        '    """Truthy when a query can be answered; else the series still missing."""',
+        "    ready: bool",
+        "    missing: tuple[str, ...]",
+        "    reason: str",
+        "    def __bool__(self) -> bool: ...",
+        "",
+        "",
+        "class TemporalRelationGraph:",
+        '    """Relations at integer-nanosecond stamps, derived at any time (time.md)."""',
+        "    window_ns: int | None",
+        "    def __init__(self, window_ns: int | None = None) -> None: ...",
+        "    def attach(",
+        "        self,",
+        "        body: str,",
+        "        *,",
+        "        points: Iterable[str] = (),",
+        "        orientation_frames: Iterable[str] = (),",
+        "    ) -> None: ...",
+        "    def rigid(self, body: str, ref_body: str) -> None: ...",
+        "    def add(",
+        "        self, relation: Any, static: bool = True, source: str | None = None",
+        "    ) -> None:",
+        '        """Store a relation valid at all times (stamp None)."""',
+        "    def add_series(",
+        "        self,",
+        "        batch: Any,",
+        "        stamps: _Stamps,",
+        "        interpolation: str | None = None,",
+        "        max_gap_ns: int | None = None,",
+        "        source: str | None = None,",
+        "    ) -> None:",
+        '        """Store a batch at strictly increasing integer-nanosecond stamps."""',
+        "    def append(self, relation: Any, stamp: int, replace: bool = False) -> None:",
+        '        """Add one sample to the series of these semantics (streaming)."""',
+        "    def remove(self, relation: Any) -> None: ...",
+    ]
+    for method, name in GRAPH_QUERIES.items():
+        lines += stub_temporal_query(method, rules.RELATIONS[name])
+    lines += [
+        "    def snapshot(self, at: int) -> RelationGraph:",
+        '        """Every relation at one stamp, as a RelationGraph."""',
+        "    def window(self, relation_or_names: Any) -> tuple[int, int]: ...",
+        "    def latest_common(self, kind: str, *names: str, **named: str) -> int | None: ...",
+        "    def ready(self, kind: str, *names: str, at: _Stamps, **named: str) -> Readiness: ...",
+        "    def explain(",
+        "        self,",
+        "        kind: str,",
+        "        *names: str,",
+        "        at: _Stamps,",
+        "        estimate: Difference | None = None,",
+        "        **named: str,",
+        "    ) -> str: ...",
+        "    def __len__(self) -> int: ...",
+    ]
+    return lines
+
+
 def render_stub() -> str:
     """The whole ``__init__.pyi``."""
     classes = list(rules.RELATIONS.values())
@@ -562,7 +811,15 @@ def render_stub() -> str:
         "nearest_rotation_matrix",
         "rotation_tolerance",
     ]
-    graph_exports = ["GraphWarning", "RelationGraph"]
+    graph_exports = [
+        "Difference",
+        "GraphWarning",
+        "Readiness",
+        "RelationGraph",
+        "Stamped",
+        "TemporalRelationGraph",
+        "TimeError",
+    ]
     exports = sorted(
         [
             "Lit",
@@ -629,6 +886,7 @@ def render_stub() -> str:
     ]
     graph = ["", "", "from collections.abc import Iterable, Mapping, Sequence", "", ""]
     graph += stub_graph()
+    graph += ["", "", *stub_temporal()]
     aliases = [
         "",
         "",
@@ -742,8 +1000,56 @@ def graph_codes_table() -> str:
     return table(("code", "RelationGraph refuses when"), rows)
 
 
+FRAMES_DOC = ROOT / "docs" / "frames.md"
+
+_FRAME_FIELD = {"name": "{}", "body": "{}.body"}
+_FRAME_ARG = {"frame": "f", "ref": "r", "coord": "coord"}
+_COORD_WORDS = {
+    "none": "no coordinate frame",
+    "pinned": "pinned: `r` (no parameter)",
+    "default": "`coord=` (a Frame), default `r`",
+    "required": "`coord=` (a Frame), **required**",
+}
+
+
+def frames_table() -> str:
+    """The mapping of ``of`` (rules.FRAME_MAPPINGS): the name each slot takes from frames."""
+    rows = []
+    for name, mapping in rules.FRAME_MAPPINGS.items():
+        relation = rules.RELATIONS[name]
+        numbers = ", numbers" if relation.coordinate else ""
+        coord = ", coord=..." if mapping.coord in ("default", "required") else ""
+        call = f"{name}.of({', '.join(_FRAME_ARG[f] for f in mapping.frames)}{numbers}{coord})"
+        slots = ", ".join(
+            f"{slot} = {_FRAME_FIELD[field].format(_FRAME_ARG[operand])}"
+            for slot, (operand, field) in zip(relation.slots, mapping.sources, strict=True)
+        )
+        rows.append((code(call), slots, _COORD_WORDS[mapping.coord]))
+    return table(("call", "names of the relation", "coordinate frame"), rows)
+
+
+def render_frames_doc(current: str) -> str:
+    """docs/frames.md with its generated table replaced."""
+    name = "frames"
+    block = f"{begin(name)}\n{frames_table()}\n{end(name)}"
+    pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
+    return pattern.sub(lambda _: block, current, count=1)
+
+
 SECTIONS = {"relations": relations_table, "operations": operations_table, "codes": codes_table}
 SECTIONS["graph_codes"] = graph_codes_table
+
+
+def time_codes_table() -> str:
+    rows = [
+        (code(c.name), c.description, ", ".join(f"`{f}`" for f in rules.TIME_FIELDS[c.name]))
+        for c in rules.TIME_CODES
+    ]
+    return table(("code", "TemporalRelationGraph refuses when", "fields"), rows)
+
+
+#: Generated sections of docs/time-guide.md (the README's "Time" section, to integrate).
+TIME_SECTIONS = {"time_codes": time_codes_table}
 
 
 def begin(name: str) -> str:
@@ -754,10 +1060,10 @@ def end(name: str) -> str:
     return f"<!-- END GENERATED: {name} -->"
 
 
-def render_readme(current: str | None) -> str:
+def render_readme(current: str | None, sections: dict[str, Callable[[], str]] | None = None) -> str:
     """README.md with only the text between each pair of markers replaced."""
     text = current if current is not None else "# geotypes\n"
-    for name, render in SECTIONS.items():
+    for name, render in (SECTIONS if sections is None else sections).items():
         block = f"{begin(name)}\n{render()}\n{end(name)}"
         pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
         if pattern.search(text) is not None:
@@ -784,10 +1090,17 @@ def outputs() -> list[Output]:
     if errors:
         raise SystemExit("rules table inconsistent:\n  " + "\n  ".join(errors))
     readme = README.read_text(encoding="utf-8") if README.exists() else None
+    guide = TIME_GUIDE.read_text(encoding="utf-8") if TIME_GUIDE.exists() else None
     return [
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
         Output(README, render_readme(readme)),
+        Output(TIME_GUIDE, render_readme(guide, TIME_SECTIONS)),
+        *(
+            [Output(FRAMES_DOC, render_frames_doc(FRAMES_DOC.read_text(encoding="utf-8")))]
+            if FRAMES_DOC.exists()
+            else []
+        ),
     ]
 
 

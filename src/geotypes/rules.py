@@ -16,13 +16,16 @@ name, the right side the *expected* one.
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Final, NamedTuple
 
 __all__ = [
     "CODES",
+    "FRAME_COORD_POLICIES",
     "FRAME_FIELDS",
+    "FRAME_MAPPINGS",
+    "FRAME_SOURCES",
     "NAME",
     "OPERATIONS",
     "RELATIONS",
@@ -31,6 +34,7 @@ __all__ = [
     "Code",
     "Constraint",
     "Form",
+    "FrameMapping",
     "Operation",
     "Param",
     "Relation",
@@ -43,7 +47,11 @@ __all__ = [
     "format_call_violation",
     "format_elements_unchecked",
     "format_form_error",
+    "format_frame_coord_error",
+    "format_frame_count_error",
+    "format_frame_kind_error",
     "format_frame_name_error",
+    "format_graph_count_error",
     "format_kind_error",
     "format_missing_arguments",
     "format_name_error",
@@ -1464,6 +1472,127 @@ def format_frame_name_error(field: str, got: str) -> str:
     return NAME_ERROR.format(operation="Frame", slot=FRAME_FIELDS[field], got=got)
 
 
+# Relations built from frames (third edition): ``PoseCoord.of(tcp, base, T)``.
+# Every slot takes the name or the body of one Frame argument: ``frame`` (the
+# relation's own frame), ``ref`` (the reference frame) or ``coord`` (the frame whose
+# orientation frame expresses the numbers). Derived from the slots, so a new row
+# gets ``of`` (and graph queries by frames) without a line here.
+
+#: Slot -> (the Frame argument, its field) that gives it.
+FRAME_SOURCES: Final[dict[Slot, tuple[str, str]]] = {
+    "point": ("frame", "name"),
+    "orientation_frame": ("frame", "name"),
+    "body": ("frame", "body"),
+    "ref_point": ("ref", "name"),
+    "ref_orientation_frame": ("ref", "name"),
+    "ref_body": ("ref", "body"),
+    "coord_frame": ("coord", "name"),
+}
+
+#: How ``of`` takes the coordinate frame: ``none`` (a semantic relation), ``pinned``
+#: (orientations, poses: the reference frame, no parameter), ``default`` (positions:
+#: ``coord=`` defaults to the reference frame), ``required`` (every other coordinate
+#: relation: velocities, twists, forces, torques, wrenches, ...).
+FRAME_COORD_POLICIES: Final = ("none", "pinned", "default", "required")
+
+FRAME_KIND: Final = "Frame"
+FRAME_COORD_REQUIRED: Final = (
+    "{operation}: coord= is required: the coordinate frame of a {relation} is not implied "
+    "by its frames (give coord=, the Frame whose orientation frame expresses the numbers)"
+)
+FRAME_COORD_PINNED: Final = (
+    "{operation}: no coord=: the coordinate frame of {article} {relation} is pinned to its "
+    "reference orientation frame, the frame 'ref'"
+)
+FRAME_COORD_NONE: Final = "{operation}: no coord=: {article} {relation} has no coordinate frame"
+FRAME_COUNT: Final = "{operation}: {count} Frame arguments expected ({params}), given {given}"
+
+
+@dataclass(frozen=True)
+class FrameMapping:
+    """How ``<relation>.of`` (and a graph query by frames) names a relation's slots.
+
+    ``frames`` are the positional Frame parameters in order (``frame``, ``ref``; a
+    relation with no slot of its own frame takes ``ref`` alone); ``sources`` give,
+    per slot in order, the Frame argument and its field (``name`` or ``body``);
+    ``coord`` is one of ``FRAME_COORD_POLICIES``.
+    """
+
+    relation: str
+    frames: tuple[str, ...]
+    sources: tuple[tuple[str, str], ...]
+    coord: str
+
+    @property
+    def params(self) -> tuple[str, ...]:
+        """The Frame parameters: the positional ones, then ``coord`` if it is one."""
+        return self.frames + (("coord",) if self.coord in ("default", "required") else ())
+
+
+def _frame_mapping(row: Relation) -> FrameMapping:
+    sources = {slot: FRAME_SOURCES[slot] for slot in row.slots}
+    if not row.coordinate:
+        coord = "none"
+    elif row.pinned is not None:
+        coord = "pinned"
+        sources[row.pinned[0]] = FRAME_SOURCES[row.pinned[1]]
+    elif "ref_point" in row.slots:
+        coord = "default"
+    else:
+        coord = "required"
+    used = {operand for operand, _ in sources.values()}
+    frames = tuple(operand for operand in ("frame", "ref") if operand in used)
+    return FrameMapping(row.name, frames, tuple(sources[slot] for slot in row.slots), coord)
+
+
+#: Every relation's mapping from frames, by relation name.
+FRAME_MAPPINGS: Final[dict[str, FrameMapping]] = {
+    name: _frame_mapping(row) for name, row in RELATIONS.items()
+}
+
+
+GRAPH_COUNT: Final = "{operation}: {count} names expected ({slots}), given {given}"
+
+
+def format_graph_count_error(operation: str, slots: Sequence[str], given: int) -> str:
+    """The message for a graph query given too few or too many names (long form)."""
+    return GRAPH_COUNT.format(
+        operation=operation, count=len(slots), slots=", ".join(slots), given=given
+    )
+
+
+def format_frame_kind_error(operation: str, param: str, got: str) -> str:
+    """The message for an argument of ``of`` (or a query by frames) that is not a Frame."""
+    return KIND_ERROR.format(
+        operation=operation,
+        operand=f"the argument {param!r}",
+        article=_article(FRAME_KIND),
+        kind=FRAME_KIND,
+        got=got,
+    )
+
+
+def format_frame_coord_error(operation: str, mapping: FrameMapping) -> str:
+    """The message for ``coord=`` missing where required, or given where there is none."""
+    template = {
+        "required": FRAME_COORD_REQUIRED,
+        "pinned": FRAME_COORD_PINNED,
+        "none": FRAME_COORD_NONE,
+    }[mapping.coord]
+    relation = mapping.relation
+    return template.format(operation=operation, relation=relation, article=_article(relation))
+
+
+def format_frame_count_error(operation: str, mapping: FrameMapping, given: int) -> str:
+    """The message for a call by frames with too few or too many Frame arguments."""
+    return FRAME_COUNT.format(
+        operation=operation,
+        count=len(mapping.frames),
+        params=", ".join(mapping.frames),
+        given=given,
+    )
+
+
 def format_unchecked(
     operation: Operation | None, relation: str, constraint: Constraint, got: str
 ) -> str:
@@ -1599,8 +1728,14 @@ def _table_hash() -> str:
         UNREAD_ELEMENTS,
         SPLAT_ELEMENTS,
         *MISSING_ARGUMENTS.values(),
+        FRAME_COORD_REQUIRED,
+        FRAME_COORD_PINNED,
+        FRAME_COORD_NONE,
+        FRAME_COUNT,
     ):
         digest.update(template.encode())
+    for mapping in FRAME_MAPPINGS.values():
+        digest.update(repr(mapping).encode())
     return digest.hexdigest()[:16]
 
 
@@ -1666,3 +1801,115 @@ GRAPH_COINCIDENT_HINT: Final = (
 def format_graph(code: str, **fields: str) -> str:
     """The message of a RelationGraph refusal ``code`` from its template."""
     return GRAPH_MESSAGES[code].format(**fields)
+
+
+# --------------------------------------------------------------------------
+# The temporal graph (geotypes.TemporalRelationGraph): laws and refusals, as data.
+# --------------------------------------------------------------------------
+
+#: The codes of TemporalRelationGraph's refusals (run time only: a graph's contents are
+#: dynamic). Contract: shared/design/time.md.
+TIME_CODES: Final[tuple[Code, ...]] = (
+    Code("geo-time-extrapolation", "a query time outside the window of a needed series"),
+    Code("geo-time-empty", "a needed series has no sample yet"),
+    Code("geo-time-gap", "the neighbouring samples are further apart than the series allows"),
+    Code("geo-time-order", "stamps not strictly increasing, or not as many as the batch"),
+    Code("geo-time-window", "an append older than the graph's window keeps"),
+    Code("geo-time-duplicate", "an append at an existing stamp with other numbers"),
+    Code("geo-time-static", "a stamp for a static relation, or a series for static semantics"),
+    Code("geo-time-fixed-body", "time travel whose derivation does not pass the fixed body"),
+    Code("geo-time-estimate", "a velocity that needs an estimate, or an estimate off the data"),
+    Code("geo-time-moving-frame", "differentiating a vector in a frame that moves with it"),
+    Code("geo-time-stamp", "a float or non-integer stamp"),
+    Code("geo-time-interpolation", "an interpolation law that does not fit the series' kind"),
+)
+
+#: The structured fields each temporal refusal carries (beside .code and .operation).
+TIME_FIELDS: Final[dict[str, tuple[str, ...]]] = {
+    "geo-time-extrapolation": ("relation", "requested", "oldest", "newest", "direction"),
+    "geo-time-empty": ("relation",),
+    "geo-time-gap": ("relation", "before", "after"),
+    "geo-time-order": ("relation", "index"),
+    "geo-time-window": ("relation", "stamp", "oldest_kept"),
+    "geo-time-duplicate": ("relation", "stamp"),
+    "geo-time-static": ("relation",),
+    "geo-time-fixed-body": ("fixed_body", "path"),
+    "geo-time-estimate": ("needed", "window"),
+    "geo-time-moving-frame": ("relation", "coord_frame"),
+    "geo-time-stamp": ("value",),
+    "geo-time-interpolation": ("relation", "law", "allowed"),
+}
+
+#: The message of each temporal refusal; fields are already quoted where they are names.
+TIME_MESSAGES: Final[dict[str, str]] = {
+    "geo-time-extrapolation": (
+        "{operation}: {requested} is in the {direction} of the series {relation}, whose "
+        "samples span [{oldest}, {newest}] ns: nothing is extrapolated{hint}"
+    ),
+    "geo-time-empty": "{operation}: the series {relation} has no sample yet",
+    "geo-time-gap": (
+        "{operation}: the samples of the series {relation} around {requested} ns, at "
+        "{before} and {after} ns, are further apart than it allows ({allowed})"
+    ),
+    "geo-time-order": "{operation}: the stamps of the series {relation} {why} (at index {index})",
+    "geo-time-window": (
+        "{operation}: the sample at {stamp} ns of the series {relation} is older than the "
+        "window keeps (oldest kept: {oldest_kept} ns, window_ns={window_ns})"
+    ),
+    "geo-time-duplicate": (
+        "{operation}: the series {relation} already has a sample at {stamp} ns with other "
+        "numbers (replace=True overwrites it)"
+    ),
+    "geo-time-static": "{operation}: {why}",
+    "geo-time-fixed-body": (
+        "{operation}: time travel through the fixed body {fixed_body}, but the derivation "
+        "{path} does not pass through it"
+    ),
+    "geo-time-estimate": "{operation}: {why}",
+    "geo-time-moving-frame": (
+        "{operation}: differentiating the {relation} in the coordinate frame {coord_frame}, "
+        "which is fixed to {frame_body}, not to the reference body {ref_body}: the derivative "
+        "of a vector in a moving frame is not its velocity (ask it in a frame of {ref_body} "
+        "and change the coordinate frame afterwards)"
+    ),
+    "geo-time-stamp": "{operation}: {what} must be integer nanoseconds, given {value}",
+    "geo-time-interpolation": (
+        "{operation}: the interpolation {law} does not fit the series {relation}; "
+        "a {family} series allows {allowed}"
+    ),
+}
+
+#: The interpolation laws of each family of series (the first is the default), each the
+#: inverse of one ``integrate`` form: "mixed" (lerp + slerp, a constant mixed twist),
+#: "screw" (ScLERP, a constant body twist), "linear" (component-wise in the relation's
+#: coordinate frame), "hold" (the latest sample, up to max_gap_ns past the newest),
+#: "none" (only at the series' own stamps).
+TIME_LAWS: Final[dict[str, tuple[str, ...]]] = {
+    "Pose": ("mixed", "screw", "hold", "none"),
+    "Orientation": ("mixed", "screw", "hold", "none"),
+    "Position": ("linear", "hold", "none"),
+    "LinearVelocity": ("linear", "hold", "none"),
+    "AngularVelocity": ("linear", "hold", "none"),
+    "Twist": ("linear", "hold", "none"),
+    "Force": ("none", "linear", "hold"),
+    "Torque": ("none", "linear", "hold"),
+    "Wrench": ("none", "linear", "hold"),
+}
+
+#: Laws of a family the table above does not list (accelerations: dynamics.md).
+TIME_OTHER_LAWS: Final[tuple[str, ...]] = ("linear", "hold", "none")
+
+
+def time_laws(family: str) -> tuple[str, ...]:
+    """The laws a series of ``family`` ("Pose", "SpecificForce", ...) allows; first: default."""
+    laws = TIME_LAWS.get(family)
+    if laws is not None:
+        return laws
+    if "Force" in family:  # specific forces: read at their own stamps (dynamics.md)
+        return ("none", "linear", "hold")
+    return TIME_OTHER_LAWS
+
+
+def format_time(code: str, **fields: str) -> str:
+    """The message of a TemporalRelationGraph refusal ``code`` from its template."""
+    return TIME_MESSAGES[code].format(**fields)

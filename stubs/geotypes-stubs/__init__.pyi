@@ -49,6 +49,7 @@ __all__ = [
     "AnyTwistCoord",
     "AnyWrench",
     "AnyWrenchCoord",
+    "Difference",
     "Force",
     "ForceCoord",
     "Frame",
@@ -67,12 +68,16 @@ __all__ = [
     "Position",
     "PositionCoord",
     "ROTATION_TOLERANCE",
+    "Readiness",
     "RelationGraph",
     "SemanticError",
     "SpatialAcceleration",
     "SpatialAccelerationCoord",
     "SpecificForce",
     "SpecificForceCoord",
+    "Stamped",
+    "TemporalRelationGraph",
+    "TimeError",
     "Torque",
     "TorqueCoord",
     "Twist",
@@ -187,6 +192,13 @@ class Position(Generic[_Point, _Body, _RefPoint, _RefBody]):
     def __init__(self: Position[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody], point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Position[Any, Any, Any, Any], point: str, body: str, ref_point: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody]) -> Position[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Position[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The position of point|body w.r.t. ref_point|ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -225,6 +237,16 @@ class PositionCoord(Generic[_Point, _Body, _RefPoint, _RefBody, _CoordFrame]):
     def __init__(self: PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: PositionCoord[Any, Any, Any, Any, Any], point: str, body: str, ref_point: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any] = ...) -> PositionCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -292,6 +314,13 @@ class Orientation(Generic[_OrientationFrame, _Body, _RefOrientationFrame, _RefBo
     def __init__(self: Orientation[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody], orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Orientation[Any, Any, Any, Any], orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody]) -> Orientation[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Orientation[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, from frames: exactly the long form's names."""
     @property
     def orientation_frame(self) -> _OrientationFrame: ...
     @property
@@ -318,6 +347,13 @@ class OrientationCoord(Generic[_OrientationFrame, _Body, _RefOrientationFrame, _
     def __init__(self: OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame], orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, coord_frame: _LitRefOrientationFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: OrientationCoord[Any, Any, Any, Any, Any], orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike) -> OrientationCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike) -> OrientationCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @overload
     @classmethod
     def from_quaternion_wxyz(cls, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, coord_frame: _LitRefOrientationFrame, quaternion: ArrayLike) -> OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...  # pyright: ignore[reportOverlappingOverload]
@@ -419,6 +455,13 @@ class Pose(Generic[_Point, _OrientationFrame, _Body, _RefPoint, _RefOrientationF
     def __init__(self: Pose[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody], point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Pose[Any, Any, Any, Any, Any, Any], point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody]) -> Pose[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Pose[Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -468,6 +511,13 @@ class PoseCoord(Generic[_Point, _OrientationFrame, _Body, _RefPoint, _RefOrienta
     @overload
     @classmethod
     def from_rotation_translation(cls, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str, coord_frame: str, rotation: ArrayLike, translation: ArrayLike) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], numbers: ArrayLike) -> PoseCoord[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @overload
     @classmethod
     def from_quaternion_wxyz_translation(cls, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, coord_frame: _LitRefOrientationFrame, quaternion: ArrayLike, translation: ArrayLike) -> PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...  # pyright: ignore[reportOverlappingOverload]
@@ -597,6 +647,13 @@ class LinearVelocity(Generic[_Point, _Body, _RefBody]):
     def __init__(self: LinearVelocity[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: LinearVelocity[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> LinearVelocity[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> LinearVelocity[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear velocity of point|body w.r.t. ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -619,6 +676,13 @@ class LinearVelocityCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: LinearVelocityCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> LinearVelocityCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -670,6 +734,13 @@ class AngularVelocity(Generic[_Body, _RefBody]):
     def __init__(self: AngularVelocity[_LitBody, _LitRefBody], body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: AngularVelocity[Any, Any], body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody]) -> AngularVelocity[_LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> AngularVelocity[Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular velocity of body w.r.t. ref_body, from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -688,6 +759,13 @@ class AngularVelocityCoord(Generic[_Body, _RefBody, _CoordFrame]):
     def __init__(self: AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame], body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: AngularVelocityCoord[Any, Any, Any], body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> AngularVelocityCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -735,6 +813,13 @@ class Twist(Generic[_Point, _Body, _RefBody]):
     def __init__(self: Twist[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Twist[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> Twist[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Twist[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The twist of body w.r.t. ref_body, velocity reference point point|body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -764,6 +849,13 @@ class TwistCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike | None = None, *, linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> None: ...
     @overload
     def __init__(self: TwistCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike | None = None, *, linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike | None = None, *, coord: Frame[_LitCoordFrame, Any], linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike | None = None, *, coord: Frame[Any, Any], linear: ArrayLike | None = None, angular: ArrayLike | None = None) -> TwistCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -824,6 +916,13 @@ class Force(Generic[_Body, _RefBody]):
     def __init__(self: Force[_LitBody, _LitRefBody], body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Force[Any, Any], body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody]) -> Force[_LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Force[Any, Any]:  # type: ignore[overload-cannot-match]
+        """The force on body applied by ref_body, from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -840,6 +939,13 @@ class ForceCoord(Generic[_Body, _RefBody, _CoordFrame]):
     def __init__(self: ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame], body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: ForceCoord[Any, Any, Any], body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> ForceCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The force on body applied by ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -885,6 +991,13 @@ class Torque(Generic[_Point, _Body, _RefBody]):
     def __init__(self: Torque[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Torque[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> Torque[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Torque[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The torque about point|body on body applied by ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -905,6 +1018,13 @@ class TorqueCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: TorqueCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> TorqueCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -954,6 +1074,13 @@ class Wrench(Generic[_Point, _Body, _RefBody]):
     def __init__(self: Wrench[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Wrench[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> Wrench[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> Wrench[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The wrench on body applied by ref_body, reference point point|body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -981,6 +1108,13 @@ class WrenchCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike | None = None, *, force: ArrayLike | None = None, torque: ArrayLike | None = None) -> None: ...
     @overload
     def __init__(self: WrenchCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike | None = None, *, force: ArrayLike | None = None, torque: ArrayLike | None = None) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike | None = None, *, coord: Frame[_LitCoordFrame, Any], force: ArrayLike | None = None, torque: ArrayLike | None = None) -> WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike | None = None, *, coord: Frame[Any, Any], force: ArrayLike | None = None, torque: ArrayLike | None = None) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1037,6 +1171,13 @@ class AngularAcceleration(Generic[_Body, _RefBody]):
     def __init__(self: AngularAcceleration[_LitBody, _LitRefBody], body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: AngularAcceleration[Any, Any], body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody]) -> AngularAcceleration[_LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> AngularAcceleration[Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular acceleration of body w.r.t. ref_body, from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -1055,6 +1196,13 @@ class AngularAccelerationCoord(Generic[_Body, _RefBody, _CoordFrame]):
     def __init__(self: AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame], body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: AngularAccelerationCoord[Any, Any, Any], body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> AngularAccelerationCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The angular acceleration of body w.r.t. ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def body(self) -> _Body: ...
     @property
@@ -1102,6 +1250,13 @@ class LinearAcceleration(Generic[_Point, _Body, _RefBody]):
     def __init__(self: LinearAcceleration[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: LinearAcceleration[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> LinearAcceleration[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> LinearAcceleration[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear (classical) acceleration of point|body w.r.t. ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1129,6 +1284,13 @@ class LinearAccelerationCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: LinearAccelerationCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> LinearAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The linear (classical) acceleration of point|body w.r.t. ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1185,6 +1347,13 @@ class SpatialAcceleration(Generic[_Point, _Body, _RefBody]):
     def __init__(self: SpatialAcceleration[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: SpatialAcceleration[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> SpatialAcceleration[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> SpatialAcceleration[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The spatial acceleration of body w.r.t. ref_body, reference point point|body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1214,6 +1383,13 @@ class SpatialAccelerationCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: SpatialAccelerationCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> SpatialAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The spatial acceleration of body w.r.t. ref_body, reference point point|body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1272,6 +1448,13 @@ class SpecificForce(Generic[_Point, _Body, _RefBody]):
     def __init__(self: SpecificForce[_LitPoint, _LitBody, _LitRefBody], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: SpecificForce[Any, Any, Any], point: str, body: str, ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody]) -> SpecificForce[_LitPoint, _LitBody, _LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any]) -> SpecificForce[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The specific force at point|body w.r.t. the inertial body ref_body, from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1290,6 +1473,13 @@ class SpecificForceCoord(Generic[_Point, _Body, _RefBody, _CoordFrame]):
     def __init__(self: SpecificForceCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame], point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: SpecificForceCoord[Any, Any, Any, Any], point: str, body: str, ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> SpecificForceCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, frame: Frame[Any, Any], ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> SpecificForceCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+        """The specific force at point|body w.r.t. the inertial body ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def point(self) -> _Point: ...
     @property
@@ -1337,6 +1527,13 @@ class Gravity(Generic[_RefBody]):
     def __init__(self: Gravity[_LitRefBody], ref_body: _LitRefBody) -> None: ...
     @overload
     def __init__(self: Gravity[Any], ref_body: str) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, ref: Frame[Any, _LitRefBody]) -> Gravity[_LitRefBody]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, ref: Frame[Any, Any]) -> Gravity[Any]:  # type: ignore[overload-cannot-match]
+        """The gravity of ref_body, from frames: exactly the long form's names."""
     @property
     def ref_body(self) -> _RefBody: ...
     @property
@@ -1349,6 +1546,13 @@ class GravityCoord(Generic[_RefBody, _CoordFrame]):
     def __init__(self: GravityCoord[_LitRefBody, _LitCoordFrame], ref_body: _LitRefBody, coord_frame: _LitCoordFrame, numbers: ArrayLike) -> None: ...
     @overload
     def __init__(self: GravityCoord[Any, Any], ref_body: str, coord_frame: str, numbers: ArrayLike) -> None: ...  # type: ignore[overload-cannot-match]
+    @overload
+    @classmethod
+    def of(cls, ref: Frame[Any, _LitRefBody], numbers: ArrayLike, *, coord: Frame[_LitCoordFrame, Any]) -> GravityCoord[_LitRefBody, _LitCoordFrame]: ...  # pyright: ignore[reportOverlappingOverload]
+    @overload
+    @classmethod
+    def of(cls, ref: Frame[Any, Any], numbers: ArrayLike, *, coord: Frame[Any, Any]) -> GravityCoord[Any, Any]:  # type: ignore[overload-cannot-match]
+        """The gravity of ref_body, in coordinate frame [coord_frame], from frames: exactly the long form's names."""
     @property
     def ref_body(self) -> _RefBody: ...
     @property
@@ -1396,6 +1600,10 @@ class GraphWarning(UserWarning):
     ) -> None: ...
 
 
+# A name of a derivation's query, or a frame (its mapping as the queries').
+_Name: TypeAlias = str | Frame[Any, Any]
+
+
 class RelationGraph:
     """Relations between rigid bodies, stored once and derived on demand."""
     strict: bool
@@ -1421,68 +1629,118 @@ class RelationGraph:
     @overload
     def position(self, point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def position(self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str) -> PositionCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def position(self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str) -> PositionCoord[Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def position(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any] = ...) -> PositionCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def orientation(self, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...
     @overload
-    def orientation(self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str) -> OrientationCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def orientation(self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str) -> OrientationCoord[Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def orientation(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /) -> OrientationCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...
+    @overload
+    def orientation(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /) -> OrientationCoord[Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def pose(self, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody) -> PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]: ...
     @overload
-    def pose(self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def pose(self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def pose(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /) -> PoseCoord[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody, _LitRefPoint]: ...
+    @overload
+    def pose(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /) -> PoseCoord[Any, Any, Any, Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def linear_velocity(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def linear_velocity(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearVelocityCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def linear_velocity(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearVelocityCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def linear_velocity(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def linear_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> LinearVelocityCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def angular_velocity(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def angular_velocity(self, body: str, ref_body: str, coord_frame: str) -> AngularVelocityCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def angular_velocity(self, body: str, ref_body: str, coord_frame: str) -> AngularVelocityCoord[Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def angular_velocity(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def angular_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> AngularVelocityCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def twist(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def twist(self, point: str, body: str, ref_body: str, coord_frame: str) -> TwistCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def twist(self, point: str, body: str, ref_body: str, coord_frame: str) -> TwistCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def twist(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def twist(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> TwistCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def force(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def force(self, body: str, ref_body: str, coord_frame: str) -> ForceCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def force(self, body: str, ref_body: str, coord_frame: str) -> ForceCoord[Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def force(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def force(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> ForceCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The force on body applied by ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def torque(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def torque(self, point: str, body: str, ref_body: str, coord_frame: str) -> TorqueCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def torque(self, point: str, body: str, ref_body: str, coord_frame: str) -> TorqueCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def torque(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def torque(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> TorqueCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def wrench(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def wrench(self, point: str, body: str, ref_body: str, coord_frame: str) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def wrench(self, point: str, body: str, ref_body: str, coord_frame: str) -> WrenchCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def wrench(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def wrench(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> WrenchCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def angular_acceleration(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def angular_acceleration(self, body: str, ref_body: str, coord_frame: str) -> AngularAccelerationCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def angular_acceleration(self, body: str, ref_body: str, coord_frame: str) -> AngularAccelerationCoord[Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def angular_acceleration(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def angular_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> AngularAccelerationCoord[Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The angular acceleration of body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def linear_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def linear_acceleration(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def linear_acceleration(self, point: str, body: str, ref_body: str, coord_frame: str) -> LinearAccelerationCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def linear_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def linear_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> LinearAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The linear (classical) acceleration of point|body w.r.t. ref_body, in coordinate frame [coord_frame], derived from the stored relations."""
     @overload
     def spatial_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame) -> SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
     @overload
-    def spatial_acceleration(self, point: str, body: str, ref_body: str, coord_frame: str) -> SpatialAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
+    def spatial_acceleration(self, point: str, body: str, ref_body: str, coord_frame: str) -> SpatialAccelerationCoord[Any, Any, Any, Any]: ...  # type: ignore[overload-cannot-match]
+    @overload
+    def spatial_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any]) -> SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]: ...
+    @overload
+    def spatial_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any]) -> SpatialAccelerationCoord[Any, Any, Any, Any]:  # type: ignore[overload-cannot-match]
         """The spatial acceleration of body w.r.t. ref_body, reference point point|body, in coordinate frame [coord_frame], derived from the stored relations."""
-    def plan(self, kind: str, *names: str, **named: str) -> Any:
+    def plan(self, kind: str, *names: _Name, **named: _Name) -> Any:
         """The derivation of a query, as names-only steps."""
-    def derivable(self, kind: str, *names: str, **named: str) -> bool:
+    def derivable(self, kind: str, *names: _Name, **named: _Name) -> bool:
         """Whether the query can be derived."""
-    def explain(self, kind: str, *names: str, **named: str) -> str:
+    def explain(self, kind: str, *names: _Name, **named: _Name) -> str:
         """The derivation of a query as geotypes code that type-checks and runs."""
     def check(self) -> list[Any]:
         """Every diagnostic of the graph."""
@@ -1503,6 +1761,239 @@ class RelationGraph:
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> RelationGraph: ...
     def to_json(self) -> str: ...
+    def __len__(self) -> int: ...
+
+
+# Integer nanoseconds: one stamp, or an integer array of N (a batch of N results).
+_Stamps = int | np.integer[Any] | NDArray[np.integer[Any]] | Sequence[int]
+_RelationT = TypeVar("_RelationT", covariant=True)
+
+
+class Stamped(Generic[_RelationT]):
+    """A relation and the stamps it holds at (None: static relations only)."""
+    @property
+    def relation(self) -> _RelationT: ...
+    @property
+    def stamp(self) -> int | NDArray[np.int64] | None: ...
+    @property
+    def source(self) -> str | None: ...
+    def __init__(
+        self, relation: _RelationT, stamp: Any, source: str | None = None
+    ) -> None: ...
+
+
+class TimeError(SemanticError):
+    """A refusal of TemporalRelationGraph (geo-time-...), with structured fields."""
+    relation: str | None
+    requested: int | None
+    oldest: int | None
+    newest: int | None
+    direction: str | None
+    before: int | None
+    after: int | None
+    index: int | None
+    stamp: int | None
+    oldest_kept: int | None
+    fixed_body: str | None
+    path: tuple[str, ...] | None
+    needed: str | None
+    window: tuple[int, int] | None
+    coord_frame: str | None
+    value: object
+    law: str | None
+    allowed: tuple[str, ...] | None
+
+
+class Difference:
+    """A declared finite difference of stored poses over interval_ns."""
+    @property
+    def interval_ns(self) -> int: ...
+    def __init__(self, interval_ns: int) -> None: ...
+
+
+class Readiness:
+    """Truthy when a query can be answered; else the series still missing."""
+    ready: bool
+    missing: tuple[str, ...]
+    reason: str
+    def __bool__(self) -> bool: ...
+
+
+class TemporalRelationGraph:
+    """Relations at integer-nanosecond stamps, derived at any time (time.md)."""
+    window_ns: int | None
+    def __init__(self, window_ns: int | None = None) -> None: ...
+    def attach(
+        self,
+        body: str,
+        *,
+        points: Iterable[str] = (),
+        orientation_frames: Iterable[str] = (),
+    ) -> None: ...
+    def rigid(self, body: str, ref_body: str) -> None: ...
+    def add(
+        self, relation: Any, static: bool = True, source: str | None = None
+    ) -> None:
+        """Store a relation valid at all times (stamp None)."""
+    def add_series(
+        self,
+        batch: Any,
+        stamps: _Stamps,
+        interpolation: str | None = None,
+        max_gap_ns: int | None = None,
+        source: str | None = None,
+    ) -> None:
+        """Store a batch at strictly increasing integer-nanosecond stamps."""
+    def append(self, relation: Any, stamp: int, replace: bool = False) -> None:
+        """Add one sample to the series of these semantics (streaming)."""
+    def remove(self, relation: Any) -> None: ...
+    @overload
+    def position(self, point: _LitPoint, body: _LitBody, ref_point: _LitRefPoint, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def position(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_point: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[PositionCoord[Any, Any, Any, Any, Any]]: ...
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, at: _Stamps) -> Stamped[PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]]: ...
+    @overload
+    def position(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[PositionCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def position(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any] = ..., at: _Stamps) -> Stamped[PositionCoord[Any, Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The position of point|body w.r.t. ref_point|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def orientation(self, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, *, at: _Stamps) -> Stamped[OrientationCoord[_LitOrientationFrame, _LitBody, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]]: ...
+    @overload
+    def orientation(  # type: ignore[overload-cannot-match]
+        self, orientation_frame: str, body: str, ref_orientation_frame: str, ref_body: str, *, at: _Stamps
+    ) -> Stamped[OrientationCoord[Any, Any, Any, Any, Any]]: ...
+    @overload
+    def orientation(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, at: _Stamps) -> Stamped[OrientationCoord[_LitPoint, _LitBody, _LitRefPoint, _LitRefBody, _LitRefPoint]]: ...
+    @overload
+    def orientation(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, at: _Stamps) -> Stamped[OrientationCoord[Any, Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The orientation of [orientation_frame]|body w.r.t. [ref_orientation_frame]|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def pose(self, point: _LitPoint, orientation_frame: _LitOrientationFrame, body: _LitBody, ref_point: _LitRefPoint, ref_orientation_frame: _LitRefOrientationFrame, ref_body: _LitRefBody, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[_LitPoint, _LitOrientationFrame, _LitBody, _LitRefPoint, _LitRefOrientationFrame, _LitRefBody, _LitRefOrientationFrame]]: ...
+    @overload
+    def pose(  # type: ignore[overload-cannot-match]
+        self, point: str, orientation_frame: str, body: str, ref_point: str, ref_orientation_frame: str, ref_body: str, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None
+    ) -> Stamped[PoseCoord[Any, Any, Any, Any, Any, Any, Any]]: ...
+    @overload
+    def pose(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[_LitRefPoint, _LitRefBody], /, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[_LitPoint, _LitPoint, _LitBody, _LitRefPoint, _LitRefPoint, _LitRefBody, _LitRefPoint]]: ...
+    @overload
+    def pose(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, at: _Stamps, source_at: _Stamps | None = None, fixed_body: str | None = None) -> Stamped[PoseCoord[Any, Any, Any, Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The pose of (point,[orientation_frame])|body w.r.t. (ref_point,[ref_orientation_frame])|ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def linear_velocity(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def linear_velocity(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
+    ) -> Stamped[LinearVelocityCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def linear_velocity(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def linear_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearVelocityCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The linear velocity of point|body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def angular_velocity(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def angular_velocity(  # type: ignore[overload-cannot-match]
+        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
+    ) -> Stamped[AngularVelocityCoord[Any, Any, Any]]: ...
+    @overload
+    def angular_velocity(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def angular_velocity(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularVelocityCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The angular velocity of body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def twist(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def twist(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
+    ) -> Stamped[TwistCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def twist(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def twist(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[TwistCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The twist of body w.r.t. ref_body, velocity reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def force(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def force(  # type: ignore[overload-cannot-match]
+        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[ForceCoord[Any, Any, Any]]: ...
+    @overload
+    def force(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[ForceCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def force(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[ForceCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The force on body applied by ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def torque(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def torque(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[TorqueCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def torque(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[TorqueCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def torque(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[TorqueCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The torque about point|body on body applied by ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def wrench(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def wrench(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[WrenchCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def wrench(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[WrenchCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def wrench(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[WrenchCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def angular_acceleration(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def angular_acceleration(  # type: ignore[overload-cannot-match]
+        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[AngularAccelerationCoord[Any, Any, Any]]: ...
+    @overload
+    def angular_acceleration(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def angular_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[AngularAccelerationCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The angular acceleration of body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def linear_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def linear_acceleration(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[LinearAccelerationCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def linear_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def linear_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[LinearAccelerationCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The linear (classical) acceleration of point|body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    @overload
+    def spatial_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def spatial_acceleration(  # type: ignore[overload-cannot-match]
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+    ) -> Stamped[SpatialAccelerationCoord[Any, Any, Any, Any]]: ...
+    @overload
+    def spatial_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    @overload
+    def spatial_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[SpatialAccelerationCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+        """The spatial acceleration of body w.r.t. ref_body, reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
+    def snapshot(self, at: int) -> RelationGraph:
+        """Every relation at one stamp, as a RelationGraph."""
+    def window(self, relation_or_names: Any) -> tuple[int, int]: ...
+    def latest_common(self, kind: str, *names: str, **named: str) -> int | None: ...
+    def ready(self, kind: str, *names: str, at: _Stamps, **named: str) -> Readiness: ...
+    def explain(
+        self,
+        kind: str,
+        *names: str,
+        at: _Stamps,
+        estimate: Difference | None = None,
+        **named: str,
+    ) -> str: ...
     def __len__(self) -> int: ...
 
 # Relations whose names are not known statically: Any in every slot (README,
