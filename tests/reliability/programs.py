@@ -336,6 +336,8 @@ class LiteralProgram(Builder):
             # a stored method is called without the plugin: mypy's own TypeVar solving
             # widens a literal name argument to str (an unknown name, not a wrong one)
             shape = "method"
+        if shape == "stored" and not _stored_sees_every_constraint(row):
+            shape = "method"
         if shape == "helper":
             nested = self.c.chance(35)  # its relations held in one-element lists
             function = self.helper(row, nested)
@@ -540,6 +542,19 @@ class LiteralProgram(Builder):
         source = "\n".join([*head, *constants, "", *body]) + "\n"
         lines = {number + shift: line for number, line in self.lines.items()}
         return Program(self.name, source, lines, self.results, self.operations, literal=True)
+
+
+def _stored_sees_every_constraint(row: oracle.Row) -> bool:
+    """Whether a stored bound method of ``row`` is checked for every constraint.
+
+    mypy's own TypeVar solving (no plugin hook runs for a stored bound method) sees
+    an equality with the subject, whose names its signature fixes, but widens two
+    arguments' differing literals to str: an acceleration's compose relates its
+    velocities to its other argument (dynamics.md). Such rows are called directly.
+    """
+    if row.subject is None:  # a stored class method: the plugin checks it (_stored)
+        return True
+    return all("self" in (given[0], expected[0]) for given, expected in oracle.constraints(row))
 
 
 def helper_name(row: oracle.Row, nested: bool = False) -> str:
