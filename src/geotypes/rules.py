@@ -15,8 +15,9 @@ name, the right side the *expected* one.
 
 from __future__ import annotations
 
+import difflib
 import hashlib
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import Final, NamedTuple
 
@@ -1707,6 +1708,14 @@ def quote(name: str) -> str:
     return f'"{name}"'
 
 
+def show_role(role: str) -> str:
+    """How a role appears in messages (third edition: a name typed by a ``NewType`` over
+    ``str``, known statically only by what it stands for): by its name, unquoted, as the
+    annotation spells it (``expected BaseFrame, given OdomFrame``). The runtime never
+    sees a role (its value is a ``str``), so it shows the strings, by :func:`quote`."""
+    return role
+
+
 def one_of(names: frozenset[str]) -> str:
     """The names a constrained type variable allows, as messages show them."""
     return "one of " + ", ".join(quote(name) for name in sorted(names))
@@ -1801,6 +1810,45 @@ GRAPH_COINCIDENT_HINT: Final = (
 def format_graph(code: str, **fields: str) -> str:
     """The message of a RelationGraph refusal ``code`` from its template."""
     return GRAPH_MESSAGES[code].format(**fields)
+
+
+#: The refusal of a graph record that is not ``to_dict``'s data (``RelationGraph.from_dict``,
+#: before the graph is built: not a refusal of the graph itself).
+GRAPH_RECORD_CODE: Final = Code(
+    "geo-graph-record", "a record given to from_dict is not what to_dict writes"
+)
+GRAPH_RECORD_MESSAGE: Final = "{operation}: {where}: {field} must be {expected}, given {given}{why}"
+
+
+def format_graph_record(**fields: str) -> str:
+    """The message of a refused graph record: the item, the field, expected and given."""
+    return GRAPH_RECORD_MESSAGE.format(**fields)
+
+
+# --------------------------------------------------------------------------
+# Robots (geotypes.urdf): a link the robot does not have.
+# --------------------------------------------------------------------------
+
+#: A name given as a link of a robot that has no such link: the runtime's UrdfError
+#: and the plugin's geo-name for a typed robot (``UrdfModel[Link]``) say the same.
+LINK_ERROR: Final = "{operation}: {name} is not a link of the robot{suggestion}; its links: {known}"
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """`` (did you mean "a" or "b"?)`` when known names are close to ``name``, else ''."""
+    close = difflib.get_close_matches(name, sorted(known), n=3)
+    return f" (did you mean {' or '.join(quote(c) for c in close)}?)" if close else ""
+
+
+def format_link_error(operation: str, name: str, links: Iterable[str]) -> str:
+    """The message for ``name`` given to ``operation`` as a link of a robot with ``links``."""
+    known = sorted(links)
+    return LINK_ERROR.format(
+        operation=operation,
+        name=quote(name),
+        suggestion=did_you_mean(name, known),
+        known=", ".join(quote(link) for link in known) or "none",
+    )
 
 
 # --------------------------------------------------------------------------

@@ -14,6 +14,12 @@ documented semantics, and relations become messages of a class you give:
   REP 145, in the sensor's frame; ``AccelStamped`` only with ``kind="classical"`` or
   ``kind="spatial"`` and a point (``_imu``).
 
+Typed (``stubs/geotypes-stubs/ros``): the writers state their convention with type
+variables, so mypy refuses a relation with other names in the words of the runtime's
+``RosError``; the readers take the frames or names (literals, roles) expected
+(``from_odometry(msg, parent=ODOM, child=BASE)``) and return relations typed with
+them. ROS 1 message classes work both ways.
+
 A tf frame ``F`` is body ``F`` with point ``F`` and orientation frame ``F``;
 quaternions are the messages' ``x, y, z, w`` fields (scalar last); stamps are
 integer nanoseconds. Bags (``read_tf``, ``read_odometry``, ``read_wrenches``,

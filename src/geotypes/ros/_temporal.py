@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from geotypes import TemporalRelationGraph, TwistCoord
+from geotypes.ros import _checks
 from geotypes.ros._bag import _batch, _messages, read_odometry, read_tf
 from geotypes.ros._messages import RosError, from_twist_stamped, stamp_of
 
@@ -89,13 +90,15 @@ def read_temporal(
     for topic, (body, ref_body) in (twists or {}).items():
         singles: list[TwistCoord] = []
         times: list[int] = []
-        for _, message in _messages(path, (topic,), "geometry_msgs/msg/TwistStamped"):
-            twist = from_twist_stamped(message, body=body, ref_body=ref_body)
+        for _, number, message in _messages(path, (topic,), "geometry_msgs/msg/TwistStamped"):
+            twist = _checks.in_bag(
+                path, topic, number, message, from_twist_stamped, body=body, ref_body=ref_body
+            )
             _check_frames(path, expected, (twist.names[3],))
             if singles and singles[0].names != twist.names:
                 raise RosError(f"{topic}: the messages name different frames; read them apart")
             singles.append(twist)
-            times.append(stamp_of(message))
+            times.append(_checks.in_bag(path, topic, number, message, stamp_of))
         if not singles:
             raise RosError(f"{topic}: no messages in {str(path)!r}")
         batch = _batch(TwistCoord, singles, times)

@@ -27,7 +27,7 @@ __all__ = ["accelerations", "joint_accelerations"]
 
 
 def joint_accelerations(
-    model: UrdfModel, q: JointValues, dq: JointValues, ddq: JointValues
+    model: UrdfModel[Any], q: JointValues, dq: JointValues, ddq: JointValues
 ) -> dict[str, SpatialAccelerationCoord]:
     """One ``SpatialAccelerationCoord`` per joint: the child w.r.t. the parent, at the
     child's origin, in the child's frame (zero for a fixed joint)."""
@@ -59,7 +59,7 @@ def joint_accelerations(
 
 
 def accelerations(
-    model: UrdfModel,
+    model: UrdfModel[Any],
     q: JointValues,
     dq: JointValues,
     ddq: JointValues,
