@@ -29,6 +29,7 @@ from geotypes import (
     PoseCoord,
     RelationGraph,
     SemanticError,
+    SpatialAccelerationCoord,
     TwistCoord,
     WrenchCoord,
     _relation,
@@ -417,6 +418,25 @@ class UrdfModel(Generic[_Links]):
             TwistCoord, (c, c, p, c), np.broadcast_to(numbers, (*batch, 6)).copy()
         )
         return result
+
+    # ------------------------------------------------------------ accelerations
+
+    def joint_accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord]:
+        """One spatial acceleration per joint, child w.r.t. parent (``_accelerations``)."""
+        from geotypes.urdf import _accelerations
+
+        return _accelerations.joint_accelerations(self, q, dq, ddq)
+
+    def accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord]:
+        """Each link's spatial acceleration w.r.t. the root link, at its origin, in its
+        frame, derived by the graph (``_accelerations``); by link name."""
+        from geotypes.urdf import _accelerations
+
+        return _accelerations.accelerations(self, q, dq, ddq)
 
     # -------------------------------------------------------------------- graph
 

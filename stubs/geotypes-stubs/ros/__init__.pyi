@@ -7,12 +7,18 @@ or names (literals, roles) the caller expects and return relations typed with th
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Generic, TypeVar, overload
+from typing import Any, Generic, Literal, NamedTuple, TypeVar, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from geotypes import (
+    AngularAccelerationCoord,
+    AngularVelocityCoord,
+    LinearAccelerationCoord,
+    OrientationCoord,
+    SpatialAccelerationCoord,
+    SpecificForceCoord,
     Frame,
     PoseCoord,
     RelationGraph,
@@ -23,10 +29,13 @@ from geotypes import (
 )
 
 __all__ = [
+    "ImuReading",
     "RosError",
     "Stamped",
     "TfRecord",
     "field_class",
+    "from_accel_stamped",
+    "from_imu",
     "from_odometry",
     "from_pose_stamped",
     "from_transform_stamped",
@@ -38,6 +47,8 @@ __all__ = [
     "read_tf",
     "read_wrenches",
     "stamp_of",
+    "to_accel_stamped",
+    "to_imu",
     "to_odometry",
     "to_pose_stamped",
     "to_transform_stamped",
@@ -340,3 +351,41 @@ def read_temporal(
     interpolation: str | None = None,
 ) -> TemporalRelationGraph:
     """Every transform and velocity of a bag, as a temporal graph."""
+
+
+# sensor_msgs/Imu (REP 145) and geometry_msgs/AccelStamped (dynamics.md): ros/_imu.py
+class ImuReading(NamedTuple):
+    """What one sensor_msgs/Imu says, as relations (None: the message has no estimate)."""
+
+    orientation: OrientationCoord[Any, Any, Any, Any, Any] | None
+    angular_velocity: AngularVelocityCoord[Any, Any, Any] | None
+    specific_force: SpecificForceCoord[Any, Any, Any, Any] | None
+
+def from_imu(
+    msg: Any, *, body: str, ref_body: str, ref_frame: str | None = None, frame: str | None = None
+) -> ImuReading: ...
+def to_imu(
+    cls: type[Any],
+    *,
+    angular_velocity: AngularVelocityCoord[Any, Any, Any],
+    specific_force: SpecificForceCoord[Any, Any, Any, Any],
+    orientation: OrientationCoord[Any, Any, Any, Any, Any] | None = None,
+    stamp: int = 0,
+) -> Any: ...
+@overload
+def from_accel_stamped(
+    msg: Any, *, kind: Literal["classical"], point: str, body: str, ref_body: str
+) -> tuple[
+    LinearAccelerationCoord[Any, Any, Any, Any], AngularAccelerationCoord[Any, Any, Any]
+]: ...
+@overload
+def from_accel_stamped(
+    msg: Any, *, kind: Literal["spatial"], point: str, body: str, ref_body: str
+) -> SpatialAccelerationCoord[Any, Any, Any, Any]: ...
+def to_accel_stamped(
+    acceleration: SpatialAccelerationCoord[Any, Any, Any, Any]
+    | tuple[LinearAccelerationCoord[Any, Any, Any, Any], AngularAccelerationCoord[Any, Any, Any]],
+    cls: type[Any],
+    *,
+    stamp: int = 0,
+) -> Any: ...

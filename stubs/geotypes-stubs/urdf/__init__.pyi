@@ -13,7 +13,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from typing_extensions import LiteralString, TypeAlias
 
-from geotypes import Frame, PoseCoord, RelationGraph, TwistCoord, WrenchCoord
+from geotypes import (
+    Frame,
+    PoseCoord,
+    RelationGraph,
+    SpatialAccelerationCoord,
+    TwistCoord,
+    WrenchCoord,
+)
 
 __all__ = [
     "Joint",
@@ -195,6 +202,13 @@ class UrdfModel(Generic[_Links]):
         free: Mapping[str, object] | None = None,
     ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
         """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    def joint_accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord[Any, Any, Any, Any]]: ...
+    def accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord[Any, Any, Any, Any]]:
+        """Each link's spatial acceleration w.r.t. the root link, at its origin, in its frame."""
     @overload
     def graph(
         self,
