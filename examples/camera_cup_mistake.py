@@ -14,7 +14,7 @@ the same messages. The fix: ``flange_wrt_camera.inverse().compose(...)``.
 import numpy as np
 from numpy.typing import NDArray
 
-from geotypes import Frame, PoseCoord, PositionCoord
+from geotypes import Frame, PoseCoord
 
 # The frames: an origin and axes under one name, fixed to a body.
 WORLD = Frame("w", "World")
@@ -23,7 +23,6 @@ LINK1 = Frame("j1", "Link1")
 LINK2 = Frame("j2", "Link2")
 FLANGE = Frame("f", "Flange")
 CAMERA = Frame("c", "Camera")
-CUP = Frame("cup", "Cup")
 
 
 def homogeneous(axis: str, angle: float, offset: tuple[float, float, float]) -> NDArray[np.float64]:
@@ -61,18 +60,7 @@ camera_wrt_world = flange_wrt_camera.compose(
     flange_wrt_world  # expect: geo-point, geo-orientation-frame, geo-body
 )
 
-# The camera sees the cup's centre 0.6 m ahead, slightly left of and below its point.
-cup_wrt_camera = PositionCoord.of(CUP, CAMERA, [-0.05, 0.10, 0.60])  # in the camera's frame
-
-# Where is the cup in the world? Map the measurement through the camera's pose.
-cup_wrt_world = camera_wrt_world.transform(cup_wrt_camera)
-
-# And relative to the gripper, for the grasp: through the inverse of the flange's pose.
-world_wrt_flange = flange_wrt_world.inverse()
-cup_wrt_flange = world_wrt_flange.transform(cup_wrt_world)
-
+# Run anyway, the line above raises; without geotypes the script would go on to map the
+# camera's measurement of the cup through this pose, into a wrong cup position.
 np.set_printoptions(precision=3, suppress=True)
-print("flange w.r.t. world:\n", np.asarray(flange_wrt_world))
-print("cup w.r.t. world:", cup_wrt_world)
-print("cup w.r.t. flange:", cup_wrt_flange)
-print(f"distance flange-cup: {np.linalg.norm(np.asarray(cup_wrt_flange)):.3f} m")
+print("camera w.r.t. world (wrong):\n", np.asarray(camera_wrt_world))
