@@ -13,7 +13,7 @@ import argparse
 import inspect
 import re
 import sys
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,6 +29,7 @@ STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
 PY_TYPED = STUB_DIR / "py.typed"
 README = ROOT / "README.md"
+TIME_GUIDE = ROOT / "docs" / "time-guide.md"
 
 #: Extra constructors (class methods taking names then arrays), per class.
 ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -545,9 +546,12 @@ def stub_graph_query(method: str, relation: rules.Relation) -> list[str]:
     ]
 
 
-def stub_graph_query_by_frames(method: str, relation: rules.Relation) -> list[str]:
+def stub_graph_query_by_frames(
+    method: str, relation: rules.Relation, keywords: Sequence[str] = (), stamped: bool = False
+) -> list[str]:
     """The query by frames (``graph.pose(tcp, base)``): the mapping of ``of``, the last
-    overload (which carries the docstring) Any in every slot."""
+    overload (which carries the docstring) Any in every slot. A temporal query adds its
+    ``keywords`` (``at=``, ...) and returns ``Stamped[...]``."""
     mapping = rules.FRAME_MAPPINGS[relation.name]
     lines: list[str] = []
     variants = [("literal", c) for c in _of_coord_variants(mapping)]
@@ -555,10 +559,16 @@ def stub_graph_query_by_frames(method: str, relation: rules.Relation) -> list[st
     for variant, coord in variants:
         frames, args = frame_params(mapping, variant, coord=coord)
         params = ["self", *(f"{o}: {frames[o]}" for o in mapping.frames), "/"]
+        if coord or keywords:
+            params.append("*")
         if coord:
             default = " = ..." if variant == "str" and mapping.coord == "default" else ""
-            params += ["*", f"coord: {frames['coord']}{default}"]
-        sig = f"    def {method}({', '.join(params)}) -> {generic(relation.name, args)}:"
+            params += [f"coord: {frames['coord']}{default}"]
+        params += list(keywords)
+        result = generic(relation.name, args)
+        if stamped:
+            result = f"Stamped[{result}]"
+        sig = f"    def {method}({', '.join(params)}) -> {result}:"
         sig += " ..." if variant == "literal" else "  # type: ignore[overload-cannot-match]"
         lines += ["    @overload", sig]
     return lines
@@ -637,6 +647,150 @@ def stub_graph() -> list[str]:
     return lines
 
 
+#: TemporalRelationGraph's extra keywords per query (time.md): time travel for poses,
+#: declared estimates for velocities.
+TEMPORAL_EXTRA = {
+    "pose": ("source_at: _Stamps | None = None", "fixed_body: str | None = None"),
+    **dict.fromkeys(
+        ("linear_velocity", "angular_velocity", "twist"), ("estimate: Difference | None = None",)
+    ),
+}
+
+
+def stub_temporal_query(method: str, relation: rules.Relation) -> list[str]:
+    """A temporal query's overloads: as RelationGraph's, with ``at=``, wrapped in Stamped."""
+    pin = dict([relation.pinned]) if relation.pinned else {}
+    slots = [s for s in relation.slots if s not in pin]
+    literal = {slot: literal_var(pin.get(slot, slot)) for slot in relation.slots}
+    doc = f"The {relation.summary} at ``at`` (a stamp or N), as Stamped."
+    keywords = ", ".join(["*", "at: _Stamps", *TEMPORAL_EXTRA.get(method, ())])
+    params = ", ".join(f"{slot}: {literal[slot]}" for slot in slots)
+    plain = ", ".join(f"{slot}: str" for slot in slots)
+    exact = generic(relation.name, [literal[slot] for slot in relation.slots])
+    loose = generic(relation.name, ["Any"] * len(relation.slots))
+    by_frames = stub_graph_query_by_frames(
+        method, relation, ["at: _Stamps", *TEMPORAL_EXTRA.get(method, ())], stamped=True
+    )
+    return [
+        "    @overload",
+        f"    def {method}(self, {params}, {keywords}) -> Stamped[{exact}]: ...",
+        "    @overload",
+        f"    def {method}(  # type: ignore[overload-cannot-match]",
+        f"        self, {plain}, {keywords}",
+        f"    ) -> Stamped[{loose}]: ...",
+        *by_frames,
+        f'        """{doc}"""',
+    ]
+
+
+def stub_temporal() -> list[str]:
+    """Stamped, Difference, Readiness and TemporalRelationGraph (geotypes.graph._time)."""
+    lines = [
+        "# Integer nanoseconds: one stamp, or an integer array of N (a batch of N results).",
+        "_Stamps = int | np.integer[Any] | NDArray[np.integer[Any]] | Sequence[int]",
+        '_RelationT = TypeVar("_RelationT", covariant=True)',
+        "",
+        "",
+        "class Stamped(Generic[_RelationT]):",
+        '    """A relation and the stamps it holds at (None: static relations only)."""',
+        "    @property",
+        "    def relation(self) -> _RelationT: ...",
+        "    @property",
+        "    def stamp(self) -> int | NDArray[np.int64] | None: ...",
+        "    @property",
+        "    def source(self) -> str | None: ...",
+        "    def __init__(",
+        "        self, relation: _RelationT, stamp: Any, source: str | None = None",
+        "    ) -> None: ...",
+        "",
+        "",
+        "class TimeError(SemanticError):",
+        '    """A refusal of TemporalRelationGraph (geo-time-...), with structured fields."""',
+        "    relation: str | None",
+        "    requested: int | None",
+        "    oldest: int | None",
+        "    newest: int | None",
+        "    direction: str | None",
+        "    before: int | None",
+        "    after: int | None",
+        "    index: int | None",
+        "    stamp: int | None",
+        "    oldest_kept: int | None",
+        "    fixed_body: str | None",
+        "    path: tuple[str, ...] | None",
+        "    needed: str | None",
+        "    window: tuple[int, int] | None",
+        "    coord_frame: str | None",
+        "    value: object",
+        "    law: str | None",
+        "    allowed: tuple[str, ...] | None",
+        "",
+        "",
+        "class Difference:",
+        '    """A declared finite difference of stored poses over interval_ns."""',
+        "    @property",
+        "    def interval_ns(self) -> int: ...",
+        "    def __init__(self, interval_ns: int) -> None: ...",
+        "",
+        "",
+        "class Readiness:",
+        '    """Truthy when a query can be answered; else the series still missing."""',
+        "    ready: bool",
+        "    missing: tuple[str, ...]",
+        "    reason: str",
+        "    def __bool__(self) -> bool: ...",
+        "",
+        "",
+        "class TemporalRelationGraph:",
+        '    """Relations at integer-nanosecond stamps, derived at any time (time.md)."""',
+        "    window_ns: int | None",
+        "    def __init__(self, window_ns: int | None = None) -> None: ...",
+        "    def attach(",
+        "        self,",
+        "        body: str,",
+        "        *,",
+        "        points: Iterable[str] = (),",
+        "        orientation_frames: Iterable[str] = (),",
+        "    ) -> None: ...",
+        "    def rigid(self, body: str, ref_body: str) -> None: ...",
+        "    def add(",
+        "        self, relation: Any, static: bool = True, source: str | None = None",
+        "    ) -> None:",
+        '        """Store a relation valid at all times (stamp None)."""',
+        "    def add_series(",
+        "        self,",
+        "        batch: Any,",
+        "        stamps: _Stamps,",
+        "        interpolation: str | None = None,",
+        "        max_gap_ns: int | None = None,",
+        "        source: str | None = None,",
+        "    ) -> None:",
+        '        """Store a batch at strictly increasing integer-nanosecond stamps."""',
+        "    def append(self, relation: Any, stamp: int, replace: bool = False) -> None:",
+        '        """Add one sample to the series of these semantics (streaming)."""',
+        "    def remove(self, relation: Any) -> None: ...",
+    ]
+    for method, name in GRAPH_QUERIES.items():
+        lines += stub_temporal_query(method, rules.RELATIONS[name])
+    lines += [
+        "    def snapshot(self, at: int) -> RelationGraph:",
+        '        """Every relation at one stamp, as a RelationGraph."""',
+        "    def window(self, relation_or_names: Any) -> tuple[int, int]: ...",
+        "    def latest_common(self, kind: str, *names: str, **named: str) -> int | None: ...",
+        "    def ready(self, kind: str, *names: str, at: _Stamps, **named: str) -> Readiness: ...",
+        "    def explain(",
+        "        self,",
+        "        kind: str,",
+        "        *names: str,",
+        "        at: _Stamps,",
+        "        estimate: Difference | None = None,",
+        "        **named: str,",
+        "    ) -> str: ...",
+        "    def __len__(self) -> int: ...",
+    ]
+    return lines
+
+
 def render_stub() -> str:
     """The whole ``__init__.pyi``."""
     classes = list(rules.RELATIONS.values())
@@ -657,7 +811,15 @@ def render_stub() -> str:
         "nearest_rotation_matrix",
         "rotation_tolerance",
     ]
-    graph_exports = ["GraphWarning", "RelationGraph"]
+    graph_exports = [
+        "Difference",
+        "GraphWarning",
+        "Readiness",
+        "RelationGraph",
+        "Stamped",
+        "TemporalRelationGraph",
+        "TimeError",
+    ]
     exports = sorted(
         [
             "Lit",
@@ -724,6 +886,7 @@ def render_stub() -> str:
     ]
     graph = ["", "", "from collections.abc import Iterable, Mapping, Sequence", "", ""]
     graph += stub_graph()
+    graph += ["", "", *stub_temporal()]
     aliases = [
         "",
         "",
@@ -877,6 +1040,18 @@ SECTIONS = {"relations": relations_table, "operations": operations_table, "codes
 SECTIONS["graph_codes"] = graph_codes_table
 
 
+def time_codes_table() -> str:
+    rows = [
+        (code(c.name), c.description, ", ".join(f"`{f}`" for f in rules.TIME_FIELDS[c.name]))
+        for c in rules.TIME_CODES
+    ]
+    return table(("code", "TemporalRelationGraph refuses when", "fields"), rows)
+
+
+#: Generated sections of docs/time-guide.md (the README's "Time" section, to integrate).
+TIME_SECTIONS = {"time_codes": time_codes_table}
+
+
 def begin(name: str) -> str:
     return f"<!-- BEGIN GENERATED: {name} -->"
 
@@ -885,10 +1060,10 @@ def end(name: str) -> str:
     return f"<!-- END GENERATED: {name} -->"
 
 
-def render_readme(current: str | None) -> str:
+def render_readme(current: str | None, sections: dict[str, Callable[[], str]] | None = None) -> str:
     """README.md with only the text between each pair of markers replaced."""
     text = current if current is not None else "# geotypes\n"
-    for name, render in SECTIONS.items():
+    for name, render in (SECTIONS if sections is None else sections).items():
         block = f"{begin(name)}\n{render()}\n{end(name)}"
         pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
         if pattern.search(text) is not None:
@@ -915,10 +1090,12 @@ def outputs() -> list[Output]:
     if errors:
         raise SystemExit("rules table inconsistent:\n  " + "\n  ".join(errors))
     readme = README.read_text(encoding="utf-8") if README.exists() else None
+    guide = TIME_GUIDE.read_text(encoding="utf-8") if TIME_GUIDE.exists() else None
     return [
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
         Output(README, render_readme(readme)),
+        Output(TIME_GUIDE, render_readme(guide, TIME_SECTIONS)),
         *(
             [Output(FRAMES_DOC, render_frames_doc(FRAMES_DOC.read_text(encoding="utf-8")))]
             if FRAMES_DOC.exists()
