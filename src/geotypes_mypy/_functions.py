@@ -91,9 +91,9 @@ from geotypes.rules import (
 from geotypes_mypy._arguments import star2_item, star_item
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
 from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
-from geotypes_mypy._names import Names, literal_of, names_of, unknown_name
+from geotypes_mypy._names import Names, Role, literal_of, names_of, unknown_name, unknown_side
 from geotypes_mypy._operations import PACKAGE
-from geotypes_mypy._typevars import is_name, names_differ, variable_of
+from geotypes_mypy._typevars import is_name, names_differ, unknown, variable_of
 
 #: Every context a hook of the plugin receives.
 HookContext = (
@@ -343,7 +343,9 @@ def _formal(
 
 def _checks(related: tuple[str, Instance], variables: dict[TypeVarId, TypeVarType]) -> bool:
     """Some slot of the relation states a name: a literal, or a name variable."""
-    return any(names_of(arg).known or _uses(arg, variables) for arg in related[1].args)
+    return any(
+        names_of(arg).atoms() is not None or _uses(arg, variables) for arg in related[1].args
+    )
 
 
 def _positional_only_name(signature: CallableType, index: int) -> str | None:
@@ -415,6 +417,9 @@ class _Call:
     broken: int = 0
     #: equalities left to run time (a name not known statically)
     unknown: int = 0
+    #: the names given in slots annotated with a role, by role (as a name variable's)
+    roles: dict[str, _Bound] = field(default_factory=dict)
+    role_slots: dict[tuple[str, str | None], _Bound] = field(default_factory=dict)
 
     def fail(self, message: str, context: Context, code: str) -> None:
         if message not in self.reported:
@@ -433,12 +438,10 @@ class _Call:
             )
             self.fail(message, at, call_family(given_ref, expected_ref))
             self.union_note(given, expected, at)
-        elif not (is_name(given) and is_name(expected)):
+        elif unknown(given, expected):  # str, Any, or a role against a literal
             self.unknown += 1
-            unknown = given if not is_name(given) else expected
-            self.unchecked(
-                format_call_unchecked(label, given_ref, expected_ref, unknown.shown()), at
-            )
+            side = unknown_side(given, expected)
+            self.unchecked(format_call_unchecked(label, given_ref, expected_ref, side.shown()), at)
 
     def unchecked(self, message: str, at: Context) -> None:
         if message not in self.reported and not self.quiet:
@@ -497,14 +500,37 @@ class _Call:
         return False
 
     def declared(self, given: Names, ref: CallRef, declared: Type, at: Context) -> None:
-        """A slot annotated with a literal (or a type variable of the caller's scope)."""
+        """A slot annotated with a literal or a role (or a type variable of the caller's
+        scope)."""
         expected = names_of(declared)
-        if expected.values is not None:
-            if given.values is not None and given.values <= expected.values:
+        allowed = expected.atoms()
+        if allowed is not None:
+            if _allows(allowed, given):
+                self.role_slot(expected, given, ref, at)
                 return  # a name the annotation allows
         elif variable_of(expected) is None:
             return  # str, Any: the annotation says nothing
         self.compare(given, ref, expected, ref._replace(role="parameter"), at)
+        if unknown(given, expected):  # a literal or str where a role is annotated
+            self.role_slot(expected, given, ref, at)
+
+    def role_slot(self, expected: Names, given: Names, ref: CallRef, at: Context) -> None:
+        """A slot annotated with one role is also a name variable, as ``@geotypes.checked``
+        sees it: the names given in the slots of one role must be equal (the first one in
+        the same slot, if any), so two different literals there are refused statically
+        too, in the runtime's words."""
+        if len(expected.roles) != 1 or expected.literals:
+            return
+        key = next(iter(expected.roles)).fullname
+        same_slot = self.role_slots.setdefault((key, ref[2]), _Bound(given, ref))
+        first = self.roles.get(key)
+        if first is None or not is_name(first.names):
+            self.roles[key] = _Bound(given, ref)
+            if first is None:
+                return
+        reference = same_slot if same_slot.ref != ref and is_name(same_slot.names) else first
+        if names_differ(given, reference.names):
+            self.compare(given, ref, reference.names, reference.ref, at)
 
     def argument(self, formal: Formal, actual: Type, at: Expression) -> None:
         name = formal.name
@@ -551,6 +577,19 @@ class _Call:
         return expand_type(default, env)
 
 
+def _allows(allowed: tuple[frozenset[str], frozenset[Role]], given: Names) -> bool:
+    """Every name ``given`` may hold is one the annotation allows: one of its literals,
+    one of its roles, or a role derived from one of them (as mypy's subtyping says)."""
+    atoms = given.atoms()
+    if atoms is None:
+        return False
+    literals, roles = atoms
+    return literals <= allowed[0] and all(
+        any(role.fullname == want.fullname or want.fullname in role.lineage for want in allowed[1])
+        for role in roles
+    )
+
+
 #: Both slots hold the same union: each member is checked against each other member.
 UNION_NOTE = (
     "hint: {names} is a union, so the two slots may hold different members; to say "
@@ -583,7 +622,10 @@ def checked_call(plan: Plan, ctx: FunctionContext | MethodContext) -> Type:
     call = _check(_Call(plan, ctx), ctx)
     if call.broken:
         for formal, expr, inverted in _inverses(plan, ctx):
-            if not _check(_Call(plan, ctx, quiet=True), ctx, {id(expr): inverted}).broken:
+            trial = _check(_Call(plan, ctx, quiet=True), ctx, {id(expr): inverted})
+            # (an inverse that only trades broken names for unknown ones, a role against a
+            # literal, is no fit to suggest)
+            if not trial.broken and trial.unknown <= call.unknown:
                 _note(ctx, inverse_hint(plan.label, f"the argument {formal.name!r}"), expr)
     return call.result(ctx.default_return_type)
 
