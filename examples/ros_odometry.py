@@ -9,7 +9,7 @@ frames), and at run time the strings are compared. The names enter once, typed:
 
 - the driver publishes, every 0.1 s of a circle, ``nav_msgs/Odometry`` on ``/odom``
   and the same pose on ``/tf``, plus a static laser mount on ``/tf_static``, into a
-  ROS 2 bag (rosbags' classes: no ROS install, ``pip install 'geotypes[ros]'``).
+  ROS 2 bag (rosbags' classes: no ROS install, ``pip install 'geotypes-rigid[ros]'``).
   ``to_odometry`` states REP 105 in its signature: the pose of child w.r.t. parent and
   the twist of child w.r.t. parent at the child's origin *in the child's frame*; a
   twist in the odom frame is refused by mypy (``ros_odometry_mistake.py``);
@@ -55,7 +55,7 @@ BASE: Frame[BaseFrame, BaseFrame] = Frame(BaseFrame(parameter("base_frame_id", "
 LASER: Frame[LaserFrame, LaserFrame] = Frame(LaserFrame(parameter("laser_frame_id", "laser")))
 
 
-def planar(heading: float, x: float, y: float) -> np.ndarray:
+def planar(heading: float, x: float, y: float) -> np.typing.NDArray[np.float64]:
     """The 4x4 transform of a planar pose: turned by ``heading`` about z, at (x, y, 0)."""
     c, s = np.cos(heading), np.sin(heading)
     return np.array([[c, -s, 0.0, x], [s, c, 0.0, y], [0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 0.0, 1.0]])

@@ -1,7 +1,8 @@
-"""Write the typed interface and the README tables from the rules table.
+"""Write the typed interface and the reference tables from the rules table.
 
 ``python tools/generate.py`` writes ``stubs/geotypes-stubs/__init__.pyi``,
-``stubs/geotypes-stubs/py.typed`` and the generated sections of ``README.md``;
+``stubs/geotypes-stubs/py.typed`` and the generated sections of ``docs/reference.md``
+(the relations, the operations, the error codes; the README links to it);
 ``python tools/generate.py --check`` writes nothing and exits 1 if any of them
 is out of date. Everything is derived from ``geotypes.rules``: no constraint is
 restated here.
@@ -28,7 +29,7 @@ from geotypes.graph._plan import KINDS  # noqa: E402
 STUB_DIR = ROOT / "stubs" / "geotypes-stubs"
 STUB = STUB_DIR / "__init__.pyi"
 PY_TYPED = STUB_DIR / "py.typed"
-README = ROOT / "README.md"
+REFERENCE = ROOT / "docs" / "reference.md"
 TIME_GUIDE = ROOT / "docs" / "time-guide.md"
 
 #: Extra constructors (class methods taking names then arrays), per class.
@@ -401,6 +402,8 @@ def stub_functions() -> list[str]:
         '_Function = TypeVar("_Function", bound=Callable[..., Any])',
         "def checked(function: _Function) -> _Function:",
         '    """Check each call against its relation annotations at run time, as mypy does."""',
+        "def info(file: TextIO | None = None) -> None:",
+        '    """Print the version, the runtime path and why, and the optional parts found."""',
     ]
 
 
@@ -638,6 +641,9 @@ def stub_graph() -> list[str]:
         "        highlight: Sequence[str] | None = None,",
         "        refused: Iterable[Any] = (),",
         "    ) -> str: ...",
+        "    def plot(",
+        "        self, root: Frame[Any, Any] | str, ax: Any = None, *, scale: float | None = None",
+        "    ) -> Any: ...",
         "    def to_dict(self) -> dict[str, Any]: ...",
         "    @classmethod",
         "    def from_dict(cls, data: Mapping[str, Any]) -> RelationGraph: ...",
@@ -808,6 +814,7 @@ def render_stub() -> str:
     functions = [
         "checked",
         "get_rotation_tolerance",
+        "info",
         "nearest_rotation_matrix",
         "rotation_tolerance",
     ]
@@ -841,7 +848,7 @@ def render_stub() -> str:
         "",
         "from collections.abc import Callable, Iterator",
         "from contextlib import AbstractContextManager",
-        "from typing import Any, Final, Generic, TypeAlias, TypeVar, overload",
+        "from typing import Any, Final, Generic, TextIO, TypeAlias, TypeVar, overload",
         "from typing import Literal as Lit",
         "",
         "import numpy as np",
@@ -910,7 +917,7 @@ def stub_any_names_aliases(classes: Sequence[rules.Relation]) -> list[str]:
 
 
 # --------------------------------------------------------------------------
-# The README tables.
+# The reference tables (docs/reference.md).
 # --------------------------------------------------------------------------
 
 
@@ -1061,8 +1068,9 @@ def end(name: str) -> str:
 
 
 def render_readme(current: str | None, sections: dict[str, Callable[[], str]] | None = None) -> str:
-    """README.md with only the text between each pair of markers replaced."""
-    text = current if current is not None else "# geotypes\n"
+    """docs/reference.md (or ``sections`` of another document) with only the text between
+    each pair of markers replaced."""
+    text = current if current is not None else "# Reference\n"
     for name, render in (SECTIONS if sections is None else sections).items():
         block = f"{begin(name)}\n{render()}\n{end(name)}"
         pattern = re.compile(re.escape(begin(name)) + r".*?" + re.escape(end(name)), re.DOTALL)
@@ -1089,12 +1097,12 @@ def outputs() -> list[Output]:
     errors = table_errors()
     if errors:
         raise SystemExit("rules table inconsistent:\n  " + "\n  ".join(errors))
-    readme = README.read_text(encoding="utf-8") if README.exists() else None
+    reference = REFERENCE.read_text(encoding="utf-8") if REFERENCE.exists() else None
     guide = TIME_GUIDE.read_text(encoding="utf-8") if TIME_GUIDE.exists() else None
     return [
         Output(STUB, render_stub()),
         Output(PY_TYPED, "partial\n"),
-        Output(README, render_readme(readme)),
+        Output(REFERENCE, render_readme(reference)),
         Output(TIME_GUIDE, render_readme(guide, TIME_SECTIONS)),
         *(
             [Output(FRAMES_DOC, render_frames_doc(FRAMES_DOC.read_text(encoding="utf-8")))]

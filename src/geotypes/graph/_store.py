@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from geotypes import _relations, rules
+from geotypes import _frame, _hints, _relations, rules
 from geotypes._relation import CoordRelation, Relation
 from geotypes.graph import _frames, _plan, _records
 from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
@@ -94,11 +94,13 @@ def _semantic(rel: Rel) -> Rel:
     return Rel(row.coordinate_of, names)
 
 
-def _inverse(rel: Rel) -> Rel:
-    """The semantics of the inverse (the table's ``inverse`` row)."""
+def _inverse(rel: Rel) -> Rel | None:
+    """The semantics of the inverse (the table's ``inverse`` row), None if it has none
+    (gravity); names only, so an inverse with arguments (a classical acceleration's) too."""
     if rel.kind == RIGID:
         return Rel(RIGID, (rel.names[1], rel.names[0]))
-    return _plan.apply((rel.kind, "inverse"), [rel])
+    names = _hints.inverse_names(rel.kind, rel.names)
+    return None if names is None else Rel(rel.kind, names)
 
 
 def _check_name(operation: str, slot: str, name: object) -> str:
@@ -300,7 +302,7 @@ class RelationGraph:
             )
         semantic = _semantic(rel)
         for key, how in ((semantic, ""), (_inverse(semantic), " as its inverse")):
-            if key in self._keys:
+            if key is not None and key in self._keys:
                 stored = self._cite(self._keys[key])
                 raise GraphDuplicateError(
                     rules.format_graph(
@@ -611,6 +613,15 @@ class RelationGraph:
     ) -> str:
         """Draw the graph to ``path`` (.svg, .png, .pdf) with Graphviz; returns the path."""
         return render_file(self.to_dot(highlight, refused), path)
+
+    def plot(
+        self, root: _frame.Frame[Any, Any] | str, ax: Any = None, *, scale: float | None = None
+    ) -> Any:
+        """Draw every frame's axes w.r.t. ``root``, and twists and wrenches as arrows
+        (matplotlib, ``pip install 'geotypes-rigid[plot]'``); the 3D Axes drawn on."""
+        from geotypes.graph._plot import plot
+
+        return plot(self, root, ax, scale=scale)
 
     @reads
     def _drawing(

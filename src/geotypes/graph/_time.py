@@ -229,6 +229,8 @@ class TemporalRelationGraph:
         """The stored item with the semantics of ``rel`` or of its inverse."""
         semantic = _semantic(rel)
         for key in (semantic, _inverse(semantic)):
+            if key is None:  # no inverse (gravity)
+                continue
             number = self._graph._keys.get(key)
             if number is not None:
                 return self._items.get(number)

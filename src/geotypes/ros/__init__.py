@@ -9,7 +9,10 @@ documented semantics, and relations become messages of a class you give:
   ``header.frame_id``, the twist (of the child w.r.t. the parent, at the child's
   origin) in ``child_frame_id``;
 - ``TwistStamped`` / ``WrenchStamped`` <-> ``TwistCoord`` / ``WrenchCoord`` in
-  ``header.frame_id``, about its origin; the caller names the bodies.
+  ``header.frame_id``, about its origin; the caller names the bodies;
+- ``Imu`` <-> (``OrientationCoord``, ``AngularVelocityCoord``, ``SpecificForceCoord``),
+  REP 145, in the sensor's frame; ``AccelStamped`` only with ``kind="classical"`` or
+  ``kind="spatial"`` and a point (``_imu``).
 
 Typed (``stubs/geotypes-stubs/ros``): the writers state their convention with type
 variables, so mypy refuses a relation with other names in the words of the runtime's
@@ -22,7 +25,7 @@ quaternions are the messages' ``x, y, z, w`` fields (scalar last); stamps are
 integer nanoseconds. Bags (``read_tf``, ``read_odometry``, ``read_wrenches``,
 ``write_bag``, and ``read_temporal``: a whole bag as a ``TemporalRelationGraph``) and
 ``message_classes`` (rosbags' classes, no ROS install) need
-``rosbags``: ``pip install 'geotypes[ros]'``.
+``rosbags``: ``pip install 'geotypes-rigid[ros]'``.
 """
 
 from __future__ import annotations
@@ -35,6 +38,13 @@ from geotypes.ros._bag import (
     read_tf,
     read_wrenches,
     write_bag,
+)
+from geotypes.ros._imu import (
+    ImuReading,
+    from_accel_stamped,
+    from_imu,
+    to_accel_stamped,
+    to_imu,
 )
 from geotypes.ros._messages import (
     RosError,
@@ -54,10 +64,13 @@ from geotypes.ros._messages import (
 from geotypes.ros._temporal import read_temporal
 
 __all__ = [
+    "ImuReading",
     "RosError",
     "Stamped",
     "TfRecord",
     "field_class",
+    "from_accel_stamped",
+    "from_imu",
     "from_odometry",
     "from_pose_stamped",
     "from_transform_stamped",
@@ -69,6 +82,8 @@ __all__ = [
     "read_tf",
     "read_wrenches",
     "stamp_of",
+    "to_accel_stamped",
+    "to_imu",
     "to_odometry",
     "to_pose_stamped",
     "to_transform_stamped",

@@ -6,7 +6,7 @@ static ones and the latest dynamic ones. ``read_odometry`` and ``read_wrenches``
 read a topic of ``nav_msgs/Odometry`` or ``geometry_msgs/WrenchStamped`` as batches.
 Stamps are the messages' ``header.stamp`` in integer nanoseconds. Any bag
 ``rosbags.highlevel.AnyReader`` opens works: ROS 2 (sqlite3 or mcap) or ROS 1.
-Install with ``pip install 'geotypes[ros]'``.
+Install with ``pip install 'geotypes-rigid[ros]'``.
 """
 
 from __future__ import annotations
@@ -91,7 +91,7 @@ class TfRecord:
         return graph
 
 
-_INSTALL = "pip install 'geotypes[ros]'"
+_INSTALL = "pip install 'geotypes-rigid[ros]'"
 
 
 def message_classes(store: str = "ros2_humble") -> Any:
@@ -162,7 +162,7 @@ def _messages(
         from rosbags.highlevel import AnyReader
         from rosbags.typesys import Stores, get_typestore
     except ImportError:
-        raise ImportError("reading bags needs rosbags: pip install 'geotypes[ros]'") from None
+        raise ImportError("reading bags needs rosbags: pip install 'geotypes-rigid[ros]'") from None
     counts = dict.fromkeys(topics, 0)
     with (
         _checks.bag_error(path, f"read {', '.join(topics)} from the bag"),

@@ -17,7 +17,7 @@ Joint values are used as given, never clipped to the URDF's limits;
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
@@ -29,7 +29,9 @@ from geotypes import (
     PoseCoord,
     RelationGraph,
     SemanticError,
+    SpatialAccelerationCoord,
     TwistCoord,
+    WrenchCoord,
     _relation,
     _validate,
     rules,
@@ -417,6 +419,25 @@ class UrdfModel(Generic[_Links]):
         )
         return result
 
+    # ------------------------------------------------------------ accelerations
+
+    def joint_accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord]:
+        """One spatial acceleration per joint, child w.r.t. parent (``_accelerations``)."""
+        from geotypes.urdf import _accelerations
+
+        return _accelerations.joint_accelerations(self, q, dq, ddq)
+
+    def accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord]:
+        """Each link's spatial acceleration w.r.t. the root link, at its origin, in its
+        frame, derived by the graph (``_accelerations``); by link name."""
+        from geotypes.urdf import _accelerations
+
+        return _accelerations.accelerations(self, q, dq, ddq)
+
     # -------------------------------------------------------------------- graph
 
     def graph(
@@ -455,6 +476,21 @@ class UrdfModel(Generic[_Links]):
                 if joint.type == "fixed":
                     graph.rigid(self.prefix + joint.child, self.prefix + joint.parent)
         return graph
+
+    def plot(
+        self,
+        q: JointValues,
+        ax: Any = None,
+        *,
+        relations: Iterable[TwistCoord | WrenchCoord] = (),
+        scale: float | None = None,
+    ) -> Any:
+        """Draw every link's frame at q w.r.t. the root link, and ``relations`` (twists,
+        wrenches) as arrows: ``self.graph(q)`` drawn by ``RelationGraph.plot``."""
+        graph = self.graph(q)
+        for relation in relations:
+            graph.add(relation)
+        return graph.plot(self.prefix + self.root, ax, scale=scale)
 
 
 def _same_batch(q: Array, dq: Array) -> None:

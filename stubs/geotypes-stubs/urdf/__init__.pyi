@@ -4,7 +4,7 @@ the mypy plugin binds each call's type variables to its literal names, and pyrig
 literals for ``LiteralString``-bound ones (one signature, no overloads, so that the plugin
 can follow it; pyright asks for literal names here)."""
 
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Generic, TypeVar, overload
@@ -13,7 +13,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from typing_extensions import LiteralString, TypeAlias
 
-from geotypes import Frame, PoseCoord, RelationGraph, TwistCoord
+from geotypes import (
+    Frame,
+    PoseCoord,
+    RelationGraph,
+    SpatialAccelerationCoord,
+    TwistCoord,
+    WrenchCoord,
+)
 
 __all__ = [
     "Joint",
@@ -195,6 +202,13 @@ class UrdfModel(Generic[_Links]):
         free: Mapping[str, object] | None = None,
     ) -> TwistCoord[_Link, _Link, _RefLink, _Link]:
         """The twist of ``link`` w.r.t. ``ref_link``, at ``link``'s origin, in its frame."""
+    def joint_accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord[Any, Any, Any, Any]]: ...
+    def accelerations(
+        self, q: JointValues, dq: JointValues, ddq: JointValues
+    ) -> dict[str, SpatialAccelerationCoord[Any, Any, Any, Any]]:
+        """Each link's spatial acceleration w.r.t. the root link, at its origin, in its frame."""
     @overload
     def graph(
         self,
@@ -216,3 +230,12 @@ class UrdfModel(Generic[_Links]):
         within_limits: bool = False,
         into: _Graph,
     ) -> _Graph: ...
+    def plot(
+        self,
+        q: JointValues,
+        ax: Any = None,
+        *,
+        relations: Iterable[TwistCoord[Any, Any, Any, Any] | WrenchCoord[Any, Any, Any, Any]] = (),
+        scale: float | None = None,
+    ) -> Any:
+        """Draw every link's frame at q w.r.t. the root link, and twists and wrenches as arrows."""
