@@ -270,7 +270,7 @@ def test_render_svg(tmp_path: Path) -> None:
 
 def test_render_without_graphviz_says_how_to_install(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.setitem(sys.modules, "graphviz", None)
-    with pytest.raises(RuntimeError, match=r"pip install 'geotypes\[graph\]'.*to_dot"):
+    with pytest.raises(RuntimeError, match=r"pip install 'geotypes-rigid\[graph\]'.*to_dot"):
         _small().render("never.svg")
 
 
