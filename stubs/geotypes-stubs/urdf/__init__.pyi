@@ -39,7 +39,6 @@ _Link = TypeVar("_Link", bound=LiteralString)
 _RefLink = TypeVar("_RefLink", bound=LiteralString)
 _Links = TypeVar("_Links", bound=str)
 _Graph = TypeVar("_Graph", bound=RelationGraph)
-_Links = TypeVar("_Links", bound=str)
 _Array: TypeAlias = NDArray[np.float64]
 
 JointValues: TypeAlias = Mapping[str, float | ArrayLike] | ArrayLike
