@@ -57,6 +57,12 @@ def test_every_vector_relation_has_the_arithmetic() -> None:
         "ForceCoord",
         "TorqueCoord",
         "WrenchCoord",
+        # dynamics.md: arithmetic of like relations follows semantics.md
+        "AngularAccelerationCoord",
+        "LinearAccelerationCoord",
+        "SpatialAccelerationCoord",
+        "SpecificForceCoord",
+        "GravityCoord",
     }
 
 

@@ -58,6 +58,7 @@ def test_public_surface() -> None:
         "SemanticError",
         "checked",
         "get_rotation_tolerance",
+        "info",
         "nearest_rotation_matrix",
         "rotation_tolerance",
     }
