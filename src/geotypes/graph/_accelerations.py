@@ -12,11 +12,20 @@ the planner reports as ``geo-graph-missing`` with its full semantics.
 
 from __future__ import annotations
 
-import heapq
 from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING
 
-from geotypes.graph._plan import RIGID, Frag, Rel, _family, _load, _NoPath, _op, coincide
+from geotypes.graph._plan import (
+    RIGID,
+    Frag,
+    Rel,
+    _family,
+    _load,
+    _NoPath,
+    _op,
+    cheapest_path,
+    coincide,
+)
 
 if TYPE_CHECKING:
     from geotypes.graph._plan import Planner
@@ -46,33 +55,9 @@ def derive(planner: Planner, family: str, rel: Rel) -> Frag:
 def _path(
     planner: Planner, source: str, target: str, family: str, point: str | None, coord: str | None
 ) -> list[Frag]:
-    """The cheapest chain of edges from ``source`` to ``target`` (Dijkstra; ties: the
-    relations added first), each edge the acceleration of one body w.r.t. the next."""
-    counter = 0
-    heap: list[tuple[int, int, int, str, str, Frag | None]] = [(0, -1, 0, source, "", None)]
-    previous: dict[str, tuple[str, Frag | None]] = {}
-    while heap:
-        cost, newest, _, node, before, frag = heapq.heappop(heap)
-        if node in previous:
-            continue
-        previous[node] = (before, frag)
-        if node == target and frag is not None:
-            path: list[Frag] = []
-            while node != source:
-                node, step = previous[node]
-                assert step is not None
-                path.append(step)
-            path.reverse()
-            return path
-        for other, edge in _edges(planner, family, node, point, coord):
-            if other in previous:
-                continue
-            counter += 1
-            step_cost = edge.cost + (1 if frag is not None else 0)
-            heapq.heappush(
-                heap, (cost + step_cost, max(newest, edge.newest), counter, other, node, edge)
-            )
-    raise _NoPath()
+    """The cheapest chain of edges from ``source`` to ``target`` (the planner's search),
+    each edge the acceleration of one body w.r.t. the next."""
+    return cheapest_path(source, target, lambda node: _edges(planner, family, node, point, coord))
 
 
 def _edges(

@@ -518,6 +518,41 @@ def _attaches(kind: str) -> bool:
 Edge = tuple[str, Frag]  # the node reached, and the derivation of "from w.r.t. reached"
 
 
+def cheapest_path(source: str, target: str, edges: Callable[[str], Iterable[Edge]]) -> list[Frag]:
+    """The cheapest chain of edges from ``source`` to ``target``, in order.
+
+    Dijkstra; a step costs its operations plus one compose. Among equally cheap
+    chains the one whose newest relation is oldest wins (then the first found),
+    so adding a relation never changes an answer it does not improve. ``_NoPath``
+    if there is none.
+    """
+    counter = 0
+    heap: list[tuple[int, int, int, str, str, Frag | None]] = [(0, -1, 0, source, "", None)]
+    previous: dict[str, tuple[str, Frag | None]] = {}
+    while heap:
+        cost, newest, _, node, before, frag = heapq.heappop(heap)
+        if node in previous:
+            continue
+        previous[node] = (before, frag)
+        if node == target and frag is not None:
+            path: list[Frag] = []
+            while node != source:
+                node, step_frag = previous[node]
+                assert step_frag is not None
+                path.append(step_frag)
+            path.reverse()
+            return path
+        for other, edge in edges(node):
+            if other in previous:
+                continue
+            counter += 1
+            step_cost = edge.cost + (1 if frag is not None else 0)
+            heapq.heappush(
+                heap, (cost + step_cost, max(newest, edge.newest), counter, other, node, edge)
+            )
+    raise _NoPath()
+
+
 class _NoPath(Exception):
     """No derivation; ``needed`` is a relation a step needed, if that was the reason."""
 
@@ -711,38 +746,8 @@ class Planner:
         target: str,
         edges: Callable[[str], Iterable[Edge]],
     ) -> Frag:
-        """The cheapest chain of edges from ``source`` to ``target``, composed in order.
-
-        Dijkstra; a step costs its operations plus one compose. Among equally cheap
-        chains the one whose newest relation is oldest wins (then the first found),
-        so adding a relation never changes an answer it does not improve.
-        """
-        counter = 0
-        heap: list[tuple[int, int, int, str, str, Frag | None]] = [(0, -1, 0, source, "", None)]
-        previous: dict[str, tuple[str, Frag | None]] = {}
-        while heap:
-            cost, newest, _, node, before, frag = heapq.heappop(heap)
-            if node in previous:
-                continue
-            previous[node] = (before, frag)
-            if node == target and frag is not None:
-                path: list[Frag] = []
-                while node != source:
-                    node, step_frag = previous[node]
-                    assert step_frag is not None
-                    path.append(step_frag)
-                path.reverse()
-                return _chain(path)
-            for other, edge in edges(node):
-                if other in previous:
-                    continue
-                counter += 1
-                step_cost = edge.cost + (1 if frag is not None else 0)
-                heapq.heappush(
-                    heap,
-                    (cost + step_cost, max(newest, edge.newest), counter, other, node, edge),
-                )
-        raise _NoPath()
+        """The cheapest chain of edges from ``source`` to ``target``, composed in order."""
+        return _chain(cheapest_path(source, target, edges))
 
     def _kind(self, family: str) -> str:
         return family + self._suffix
