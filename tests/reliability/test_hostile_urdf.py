@@ -21,10 +21,12 @@ from typing import Any
 import numpy as np
 import pytest
 
+import geotypes.urdf
 from geotypes.urdf import UrdfError, load
 
 ROOT = Path(__file__).resolve().parents[2]
-URDF_SOURCES = str(ROOT / "src" / "geotypes" / "urdf")
+#: The package as imported (CI's sanitizer job imports a copy of it from elsewhere).
+URDF_SOURCES = str(Path(geotypes.urdf.__file__).resolve().parent)
 
 
 def _chain(links: int) -> str:
