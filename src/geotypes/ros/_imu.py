@@ -35,6 +35,7 @@ from geotypes.ros._messages import (
     _make,
     _quaternion_xyzw,
     _single,
+    _twist_message,
     _vector,
     _xyz,
     _xyzw,
@@ -202,13 +203,8 @@ def to_accel_stamped(
     else:
         frame = acceleration.names[-1]
         numbers = _single("AccelStamped", acceleration)  # type: ignore[arg-type]
-    accel_cls = field_class(cls, "accel")
     return _make(
         cls,
         header=_header(cls, frame, stamp),
-        accel=_make(
-            accel_cls,
-            linear=_xyz(field_class(accel_cls, "linear"), numbers[:3]),
-            angular=_xyz(field_class(accel_cls, "angular"), numbers[3:]),
-        ),
+        accel=_twist_message(field_class(cls, "accel"), numbers),
     )

@@ -449,6 +449,7 @@ def to_pose_stamped(pose: PoseCoord, cls: type[Any], *, stamp: int = 0) -> Any:
 
 
 def _twist_message(cls: type[Any], numbers: Array) -> Any:
+    """A message of a linear and an angular 3-vector (``Twist``, ``Accel``) from [l; a]."""
     return _make(
         cls,
         linear=_xyz(field_class(cls, "linear"), numbers[:3]),
