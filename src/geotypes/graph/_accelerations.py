@@ -24,7 +24,6 @@ from geotypes.graph._plan import (
     _NoPath,
     _op,
     cheapest_path,
-    coincide,
 )
 
 if TYPE_CHECKING:
@@ -131,7 +130,7 @@ def _classical_at(planner: Planner, frag: Frag, point: str, forward: bool) -> Fr
         alpha = _sub(planner, "AngularAcceleration", pair, step)
         if alpha is None:
             return None
-        position = _lever(planner, frag, point)
+        position = planner._lever(frag, point)
         if position is None:
             return None
         frag = _op((rel.kind, "change_point"), frag, position, angular, alpha)
@@ -146,30 +145,6 @@ def _classical_at(planner: Planner, frag: Frag, point: str, forward: bool) -> Fr
     if velocity is None:
         return None
     return _op((rel.kind, "inverse"), frag, angular, velocity)
-
-
-def _lever(planner: Planner, frag: Frag, point: str) -> Frag | None:
-    """The position of ``point`` w.r.t. the point of ``frag``, both read as points of its
-    body (coincidence steps), as the planner finds it for a twist's change_point."""
-    rel = frag.rel
-    current, body, coord = rel.slot("point"), rel.slot("body"), rel.get("coord_frame")
-    position = planner._position_of(point, current, coord)
-    if position is None:
-        fixed, fixed_ref = planner.index.points.get(point), planner.index.points.get(current)
-        names: tuple[str, ...] = (
-            point,
-            fixed[0] if fixed else "?",
-            current,
-            fixed_ref[0] if fixed_ref else "?",
-        )
-        needed = Rel(planner._kind("Position"), names + ((coord,) if coord else ()))
-        planner._needed.append((needed, f"{rel.kind}.change_point"))
-        return None
-    if position.rel.slot("body") != body:
-        position = coincide(position, "point", body)
-    if position.rel.slot("ref_body") != body:
-        position = coincide(position, "ref_point", body)
-    return position
 
 
 def _from_classical(planner: Planner, frag: Frag) -> Frag | None:

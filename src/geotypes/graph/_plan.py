@@ -931,12 +931,19 @@ class Planner:
 
     def _change_point(self, frag: Frag, point: str, extra: Frag | None = None) -> Frag | None:
         """``frag.change_point(P[, extra])`` with P = e|X w.r.t. p|X (coincidence steps)."""
-        rel = frag.rel
-        current = rel.slot("point")
-        if current == point:
+        if frag.rel.slot("point") == point:
             return frag
-        body = rel.slot("body")
-        coord = rel.get("coord_frame")
+        position = self._lever(frag, point)
+        if position is None:
+            return None
+        args = (frag, position) if extra is None else (frag, position, extra)
+        return _op((frag.rel.kind, "change_point"), *args)
+
+    def _lever(self, frag: Frag, point: str) -> Frag | None:
+        """The position of ``point`` w.r.t. the point of ``frag``, both read as points of its
+        body (coincidence steps); None, with the position recorded as needed, if there is none."""
+        rel = frag.rel
+        current, body, coord = rel.slot("point"), rel.slot("body"), rel.get("coord_frame")
         position = self._position_of(point, current, coord)
         if position is None:
             fixed = self.index.points.get(point)
@@ -954,8 +961,7 @@ class Planner:
             position = coincide(position, "point", body)
         if position.rel.slot("ref_body") != body:
             position = coincide(position, "ref_point", body)
-        args = (frag, position) if extra is None else (frag, position, extra)
-        return _op((rel.kind, "change_point"), *args)
+        return position
 
     def _body_path(self, rel: Rel, edges: Callable[[str], Iterator[Edge]]) -> Frag:
         return self._shortest(
