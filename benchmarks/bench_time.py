@@ -9,19 +9,25 @@ prints one markdown table, every figure measured in this run:
   pass, law "screw") against ``TemporalTransformManager.get_transform_at_time`` on the
   same numbers (target: at least 5x faster); the two answers are cross-checked;
 - a single-stamp query on a chain of 3 relations (two series and a static one, and one
-  series and two static ones; between samples): target under 20 µs, pytransform3d for
-  scale;
+  series and two static ones): the steady state of a ROS node, a new stamp at each call
+  (cycling through 100,000 distinct stamps between samples, each segment of the series
+  read at many fractions; nothing is a repeat of the previous query): target under
+  20 µs, pytransform3d for scale (the same stamps);
 - a 4x4 matmul, to say how loaded the machine was during the run.
 
 pytransform3d is in the optional ``bench`` extra; without it its rows say so.
-Times are the best of several timed loops (``timeit``), the two libraries timed in
-alternation so that a busy machine slows both alike.
+Times are CPU time of this process (``time.process_time``), the best of 7 timed loops,
+the two libraries timed in alternation so that a busy machine slows both alike; the
+load average is printed before and after.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib.util
+import itertools
+import os
+import time
 import timeit
 from collections.abc import Callable
 from typing import Any
@@ -37,9 +43,9 @@ HAS_PT3D = importlib.util.find_spec("pytransform3d") is not None
 def paired(
     first: Callable[[], object], second: Callable[[], object] | None, budget: float
 ) -> tuple[float, float | None]:
-    """Seconds per call of two functions, timed in alternation (best of 7 loops each)."""
+    """CPU seconds per call of two functions, timed in alternation (best of 7 loops each)."""
     functions = [first] if second is None else [first, second]
-    timers = [timeit.Timer(f) for f in functions]
+    timers = [timeit.Timer(f, timer=time.process_time) for f in functions]
     loops = []
     for timer in timers:
         number, elapsed = timer.autorange()
@@ -134,10 +140,13 @@ def bench_single(budget: float, series: int) -> list[str]:
     else:
         tg.add(PoseCoord("c", "c", "C", "b", "b", "B", "b", b[0]))
     tg.add(PoseCoord("d", "d", "D", "c", "c", "C", "c", static))
-    t = int(stamps[500] + 3_333_333)
+    # distinct stamps, none a sample's own, cycled: a new stamp at every call
+    at = np.unique(rng.integers(stamps[0], stamps[-1], size=100_000))
+    at = at[np.isin(at, stamps, invert=True)]
+    ours_at = itertools.cycle(at.tolist())
 
     def ours() -> object:
-        return tg.pose("d", "d", "D", "w", "w", "W", at=t)
+        return tg.pose("d", "d", "D", "w", "w", "W", at=next(ours_at))
 
     ours()
     theirs = None
@@ -155,10 +164,10 @@ def bench_single(budget: float, series: int) -> list[str]:
         else:
             tm.add_transform("C", "B", StaticTransform(b[0]))
         tm.add_transform("D", "C", StaticTransform(static))
-        seconds = t * 1e-9
+        theirs_at = itertools.cycle((at * 1e-9).tolist())
 
         def theirs_call() -> object:
-            return tm.get_transform_at_time("D", "W", seconds)
+            return tm.get_transform_at_time("D", "W", next(theirs_at))
 
         theirs = theirs_call
     t_ours, t_theirs = paired(ours, theirs, budget)
@@ -183,6 +192,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="smaller budget (a smoke run)")
     args = parser.parse_args(argv)
     budget = 0.5 if args.quick else 3.0
+    before = os.getloadavg()
     print("| measurement | geotypes | pytransform3d | ratio |")
     print("|---|---|---|---|")
     for row in bench_many(10_000, 100_000, budget):
@@ -191,6 +201,9 @@ def main(argv: list[str] | None = None) -> int:
         for row in bench_single(budget, series):
             print(row)
     print(calibration(budget))
+    after = os.getloadavg()
+    shown = ", ".join(f"{x:.2f}" for x in before), ", ".join(f"{x:.2f}" for x in after)
+    print(f"\nload average (1, 5, 15 min): {shown[0]} before, {shown[1]} after; CPU time")
     return 0
 
 

@@ -951,12 +951,311 @@ set_memo(PyObject *module, PyObject *enabled)
     return previous;
 }
 
+/* ------------------------------------------------------------------------
+ * One stamp of a series (the temporal graph's single-stamp query, _series.py).
+ *
+ * series_at(stamps, numbers, t, law, max_gap, cls, names) locates the integer stamp t
+ * among the series' strictly increasing int64 stamps and interpolates the two
+ * neighbouring samples by the law (the same formulas as _series.interpolate, from the
+ * samples rather than its precomputed rows), then builds the relation of class cls and
+ * names as the graph's trusted constructor does (_time._relation_of). Anything off the
+ * happy path returns None, and the Python path answers or refuses: a stamp the series
+ * cannot answer (extrapolation, gap, empty, "none" between samples), arrays that are not
+ * plain, a stamp span over 2^53 ns (where a double would round the fraction).
+ * ------------------------------------------------------------------------ */
+
+enum { LAW_POSE_MIXED, LAW_POSE_SCREW, LAW_ORIENTATION, LAW_LINEAR, LAW_HOLD, LAW_NONE };
+
+/* The rotation vector of a rotation matrix, angle in [0, pi] (_conventions'
+ * rotation_vector_from_matrix: Shepperd's quaternion, w >= 0, then 2 atan2). */
+static void
+log_so3(const double *r, double *out)
+{
+    double r00 = r[0], r11 = r[4], r22 = r[8];
+    double trace = r00 + r11 + r22;
+    double q[4];
+    int choice = 0;
+    double best = trace;
+    if (r00 > best) choice = 1, best = r00;
+    if (r11 > best) choice = 2, best = r11;
+    if (r22 > best) choice = 3, best = r22;
+    switch (choice) {
+    case 0:
+        q[0] = 1 + trace, q[1] = r[7] - r[5], q[2] = r[2] - r[6], q[3] = r[3] - r[1];
+        break;
+    case 1:
+        q[0] = r[7] - r[5], q[1] = 1 + r00 - r11 - r22, q[2] = r[1] + r[3], q[3] = r[2] + r[6];
+        break;
+    case 2:
+        q[0] = r[2] - r[6], q[1] = r[1] + r[3], q[2] = 1 - r00 + r11 - r22, q[3] = r[5] + r[7];
+        break;
+    default:
+        q[0] = r[3] - r[1], q[1] = r[2] + r[6], q[2] = r[5] + r[7], q[3] = 1 - r00 - r11 + r22;
+        break;
+    }
+    double length = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    for (int i = 0; i < 4; i++) q[i] /= length;
+    if (q[0] < 0) {
+        for (int i = 0; i < 4; i++) q[i] = -q[i];
+    }
+    double peak = fabs(q[1]);
+    if (fabs(q[2]) > peak) peak = fabs(q[2]);
+    if (fabs(q[3]) > peak) peak = fabs(q[3]);
+    if (!(peak > 0.0)) peak = 1.0;
+    double u0 = q[1] / peak, u1 = q[2] / peak, u2 = q[3] / peak;
+    double norm = sqrt(u0 * u0 + u1 * u1 + u2 * u2) * peak;
+    double angle = 2.0 * atan2(norm, q[0]);
+    double scale;
+    if (angle < 1e-3) {
+        double a2 = angle * angle;
+        scale = 2.0 + a2 / 12.0 + 7.0 * (a2 * a2) / 2880.0;
+    }
+    else {
+        scale = angle / norm;
+    }
+    out[0] = scale * q[1], out[1] = scale * q[2], out[2] = scale * q[3];
+}
+
+static inline void
+cross3(const double *a, const double *b, double *out)
+{
+    out[0] = a[1] * b[2] - a[2] * b[1];
+    out[1] = a[2] * b[0] - a[0] * b[2];
+    out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* alpha = sin(s theta) / theta, beta = (1 - cos(s theta)) / theta^2,
+ * gamma = (s theta - sin(s theta)) / theta^3, stable for small angles (_coefficients_one). */
+static void
+coefficients(double s, double theta, double *alpha, double *beta, double *gamma)
+{
+    double x = s * theta;
+    if (fabs(x) < 1e-2) {
+        double x2 = x * x;
+        *alpha = s * (1.0 - x2 / 6.0 + x2 * x2 / 120.0);
+        *beta = 0.5 * s * s * (1.0 - x2 / 12.0 + x2 * x2 / 360.0);
+        *gamma = s * s * s * (1.0 / 6.0 - x2 / 120.0 + x2 * x2 / 5040.0);
+        return;
+    }
+    double sine = sin(x), half = sin(x / 2.0);
+    *alpha = sine / theta;
+    *beta = 2.0 * half * half / (theta * theta);
+    *gamma = (x - sine) / (theta * theta * theta);
+}
+
+/* R0 exp(s [phi]) (and, for the screw, the position term R0 J(s) s rho): 9 (+3) numbers. */
+static void
+interpolate_rotation(const double *r0, const double *phi, double s, double *r, double *coeff,
+                     double *m1, double *m2)
+{
+    double k[9] = {0.0, -phi[2], phi[1], phi[2], 0.0, -phi[0], -phi[1], phi[0], 0.0};
+    matmul(r0, k, m1, 3);
+    matmul(m1, k, m2, 3);
+    double theta = sqrt(phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2]);
+    coefficients(s, theta, &coeff[0], &coeff[1], &coeff[2]);
+    for (int i = 0; i < 9; i++) {
+        r[i] = r0[i] + coeff[0] * m1[i] + coeff[1] * m2[i];
+    }
+}
+
+static void
+interpolate_pose(const double *x0, const double *x1, double s, int screw, double *out)
+{
+    double r0[9], r1[9], rel[9], phi[3], d[3], r[9], coeff[3], m1[9], m2[9], p[3];
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            r0[3 * i + j] = x0[4 * i + j], r1[3 * i + j] = x1[4 * i + j];
+        }
+        d[i] = x1[4 * i + 3] - x0[4 * i + 3];
+    }
+    for (int i = 0; i < 3; i++) { /* rel = R0^T R1 */
+        for (int j = 0; j < 3; j++) {
+            double sum = r0[i] * r1[j];
+            for (int m = 1; m < 3; m++) sum += r0[3 * m + i] * r1[3 * m + j];
+            rel[3 * i + j] = sum;
+        }
+    }
+    log_so3(rel, phi);
+    interpolate_rotation(r0, phi, s, r, coeff, m1, m2);
+    if (screw) { /* rho = J^-1 R0^T (p1 - p0) (_series.log_se3) */
+        double local[3], c1[3], c2[3], rho[3];
+        for (int i = 0; i < 3; i++) {
+            local[i] = r0[i] * d[0] + r0[3 + i] * d[1] + r0[6 + i] * d[2];
+        }
+        double angle2 = phi[0] * phi[0] + phi[1] * phi[1] + phi[2] * phi[2];
+        double angle = sqrt(angle2), half = angle / 2.0, c;
+        if (angle < 1e-2) {
+            c = 1.0 / 12.0 + angle2 / 720.0 + angle2 * angle2 / 30240.0;
+        }
+        else {
+            c = (1.0 - half * cos(half) / sin(half)) / angle2;
+        }
+        cross3(phi, local, c1);
+        cross3(phi, c1, c2);
+        for (int i = 0; i < 3; i++) rho[i] = local[i] - 0.5 * c1[i] + c * c2[i];
+        for (int i = 0; i < 3; i++) {
+            double a = r0[3 * i] * rho[0] + r0[3 * i + 1] * rho[1] + r0[3 * i + 2] * rho[2];
+            double b = m1[3 * i] * rho[0] + m1[3 * i + 1] * rho[1] + m1[3 * i + 2] * rho[2];
+            double g = m2[3 * i] * rho[0] + m2[3 * i + 1] * rho[1] + m2[3 * i + 2] * rho[2];
+            p[i] = x0[4 * i + 3] + s * a + coeff[1] * b + coeff[2] * g;
+        }
+    }
+    else {
+        for (int i = 0; i < 3; i++) p[i] = x0[4 * i + 3] + s * d[i];
+    }
+    for (int i = 0; i < 3; i++) {
+        out[4 * i] = r[3 * i], out[4 * i + 1] = r[3 * i + 1], out[4 * i + 2] = r[3 * i + 2];
+        out[4 * i + 3] = p[i];
+    }
+    out[12] = 0.0, out[13] = 0.0, out[14] = 0.0, out[15] = 1.0;
+}
+
+static PyObject *
+series_at(PyObject *module, PyObject *const *args, Py_ssize_t nargs)
+{
+    if (nargs != 7) {
+        PyErr_SetString(PyExc_TypeError, "series_at takes 7 arguments");
+        return NULL;
+    }
+    PyObject *stamps_obj = args[0], *numbers_obj = args[1], *t_obj = args[2];
+    PyObject *cls = args[5], *names = args[6];
+    if (!PyArray_CheckExact(stamps_obj) || !PyArray_CheckExact(numbers_obj) ||
+        !PyLong_CheckExact(t_obj) || !PyLong_CheckExact(args[3]) || !PyType_Check(cls) ||
+        !PyTuple_CheckExact(names)) {
+        Py_RETURN_NONE;
+    }
+    PyArrayObject *stamps = (PyArrayObject *)stamps_obj, *numbers = (PyArrayObject *)numbers_obj;
+    if (PyArray_NDIM(stamps) != 1 || PyArray_TYPE(stamps) != NPY_INT64 ||
+        !PyArray_ISNOTSWAPPED(stamps) || PyArray_TYPE(numbers) != NPY_DOUBLE ||
+        !PyArray_ISNOTSWAPPED(numbers) || !PyArray_IS_C_CONTIGUOUS(numbers) ||
+        PyArray_NDIM(numbers) < 1 || PyArray_NDIM(numbers) > 3) {
+        Py_RETURN_NONE;
+    }
+    npy_intp n = PyArray_DIM(stamps, 0);
+    if (n == 0 || PyArray_DIM(numbers, 0) != n) {
+        Py_RETURN_NONE;
+    }
+    int overflow = 0;
+    long long t = PyLong_AsLongLongAndOverflow(t_obj, &overflow);
+    if (overflow || (t == -1 && PyErr_Occurred())) {
+        PyErr_Clear();
+        Py_RETURN_NONE;
+    }
+    long law = PyLong_AsLong(args[3]);
+    int has_gap = args[4] != Py_None;
+    long long max_gap = 0;
+    if (has_gap) {
+        if (!PyLong_CheckExact(args[4])) Py_RETURN_NONE;
+        max_gap = PyLong_AsLongLongAndOverflow(args[4], &overflow);
+        if (overflow || (max_gap == -1 && PyErr_Occurred())) {
+            PyErr_Clear();
+            Py_RETURN_NONE;
+        }
+    }
+    const char *sdata = PyArray_BYTES(stamps);
+    npy_intp stride = PyArray_STRIDE(stamps, 0);
+#define STAMP(i) (*(const npy_int64 *)(sdata + (i) * stride))
+    /* k: the last sample at or before t */
+    npy_intp lo = 0, hi = n; /* the first stamp > t is in [lo, hi] */
+    while (lo < hi) {
+        npy_intp mid = lo + (hi - lo) / 2;
+        if (STAMP(mid) <= t) lo = mid + 1;
+        else hi = mid;
+    }
+    npy_intp k = lo - 1;
+    if (k < 0) Py_RETURN_NONE; /* the past */
+    long long before = STAMP(k);
+    double s = 0.0;
+    if (before != t) {
+        if (k == n - 1) { /* the future: only a declared hold */
+            if (law != LAW_HOLD || !has_gap || t - before > max_gap) Py_RETURN_NONE;
+        }
+        else {
+            long long after = STAMP(k + 1), span;
+            if (law == LAW_NONE || __builtin_sub_overflow(after, before, &span) ||
+                span > (1LL << 53) || (has_gap && span > max_gap)) {
+                Py_RETURN_NONE;
+            }
+            if (law != LAW_HOLD) s = (double)(t - before) / (double)span;
+        }
+    }
+#undef STAMP
+    int ndim = PyArray_NDIM(numbers);
+    npy_intp *dims = PyArray_DIMS(numbers);
+    npy_intp size = 1;
+    for (int i = 1; i < ndim; i++) size *= dims[i];
+    if ((law == LAW_POSE_MIXED || law == LAW_POSE_SCREW) &&
+        (ndim != 3 || dims[1] != 4 || dims[2] != 4)) {
+        Py_RETURN_NONE;
+    }
+    if (law == LAW_ORIENTATION && (ndim != 3 || dims[1] != 3 || dims[2] != 3)) {
+        Py_RETURN_NONE;
+    }
+    if (law < LAW_POSE_MIXED || law > LAW_NONE) Py_RETURN_NONE;
+    PyObject *out = PyArray_SimpleNew(ndim - 1, dims + 1, NPY_DOUBLE);
+    if (out == NULL) return NULL;
+    double *o = (double *)PyArray_DATA((PyArrayObject *)out);
+    const double *x0 = (const double *)PyArray_DATA(numbers) + k * size;
+    if (s == 0.0) {
+        memcpy(o, x0, (size_t)size * sizeof(double));
+    }
+    else {
+        const double *x1 = x0 + size;
+        switch (law) {
+        case LAW_POSE_MIXED:
+        case LAW_POSE_SCREW:
+            interpolate_pose(x0, x1, s, law == LAW_POSE_SCREW, o);
+            break;
+        case LAW_ORIENTATION: {
+            double rel[9], phi[3], coeff[3], m1[9], m2[9];
+            for (int i = 0; i < 3; i++) {
+                for (int j = 0; j < 3; j++) {
+                    double sum = x0[i] * x1[j];
+                    for (int m = 1; m < 3; m++) sum += x0[3 * m + i] * x1[3 * m + j];
+                    rel[3 * i + j] = sum;
+                }
+            }
+            log_so3(rel, phi);
+            interpolate_rotation(x0, phi, s, o, coeff, m1, m2);
+            break;
+        }
+        default: /* LAW_LINEAR */
+            for (npy_intp i = 0; i < size; i++) o[i] = x0[i] + s * (x1[i] - x0[i]);
+            break;
+        }
+    }
+    for (npy_intp i = 0; i < size; i++) {
+        if (!isfinite(o[i])) { /* the Python path says what overflowed */
+            Py_DECREF(out);
+            Py_RETURN_NONE;
+        }
+    }
+    if (names_offset < 0 || numbers_offset < 0) {
+        Py_DECREF(out);
+        Py_RETURN_NONE;
+    }
+    PyTypeObject *type = (PyTypeObject *)cls;
+    PyObject *result = type->tp_alloc(type, 0);
+    if (result == NULL) {
+        Py_DECREF(out);
+        return NULL;
+    }
+    Py_INCREF(names);
+    SLOT(result, names_offset) = names;
+    SLOT(result, numbers_offset) = out;
+    return result;
+}
+
 static PyMethodDef module_methods[] = {
     {"set_memo", set_memo, METH_O,
      "set_memo(enabled, /)\n--\n\n"
      "Whether operations reuse the verdict and result names of their last operands' names\n"
      "(default True); returns the previous setting. For measuring what the memo saves."},
     {"operation", make_operation, METH_VARARGS, operation_doc},
+    {"series_at", (PyCFunction)(void (*)(void))series_at, METH_FASTCALL,
+     "series_at(stamps, numbers, t, law, max_gap, cls, names, /)\n--\n\n"
+     "One stamp of a series, interpolated by its law (a code of _series.LAW_CODES), as a\n"
+     "relation of cls and names; None when the Python path must answer or refuse."},
     {"configure", configure, METH_VARARGS,
      "configure(names_slot, numbers_slot)\n--\n\n"
      "The member descriptors of Relation._names and CoordRelation._numbers."},

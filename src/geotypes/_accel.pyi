@@ -5,6 +5,16 @@ from collections.abc import Callable
 KERNELS: tuple[str, ...]
 
 def set_memo(enabled: bool, /) -> bool: ...
+def series_at(
+    stamps: object,
+    numbers: object,
+    t: int,
+    law: int,
+    max_gap: int | None,
+    cls: type,
+    names: tuple[str, ...],
+    /,
+) -> object: ...
 def configure(names_slot: object, numbers_slot: object, /) -> None: ...
 def operation(
     fallback: Callable[..., object],

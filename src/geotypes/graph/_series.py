@@ -24,7 +24,16 @@ from numpy.typing import NDArray
 
 from geotypes._conventions import rotation_vector_from_matrix
 
-__all__ = ["Located", "Problem", "Series", "State", "interpolate", "locate", "log_se3"]
+__all__ = [
+    "Located",
+    "Problem",
+    "Series",
+    "State",
+    "at_one",
+    "interpolate",
+    "locate",
+    "log_se3",
+]
 
 Array = NDArray[np.float64]
 Stamps = NDArray[np.int64]
@@ -390,6 +399,28 @@ def _coefficients_one(s: float, theta: float) -> tuple[float, float, float]:
     return sin / theta, 2.0 * half * half / (theta * theta), (x - sin) / (theta * theta * theta)
 
 
+#: The law codes of ``_accel.series_at`` (its enum): by family and law.
+LAW_CODES: Final = {"hold": 4, "none": 5, "linear": 3}
+
+
+def law_code(family: str, law: str) -> int:
+    """The compiled single-stamp kernel's code of a series' law."""
+    if law in LAW_CODES:
+        return LAW_CODES[law]
+    if family == "Pose":
+        return 1 if law == "screw" else 0
+    return 2  # an orientation: "mixed" and "screw" are both R0 exp(s log(R0^T R1))
+
+
+def at_one(state: State, family: str, law: str, max_gap: int | None, t: int) -> Array | None:
+    """The numbers of a series at one stamp, or None when it cannot answer there (the
+    caller builds the refusal with ``locate``): the pure-Python ``_accel.series_at``."""
+    where = locate(state.stamps, t, law, max_gap, True)
+    if isinstance(where, Problem):
+        return None
+    return interpolate(state, family, law, where, True)
+
+
 #: The initial capacity of a series' buffers.
 _CAPACITY: Final = 16
 
@@ -418,6 +449,7 @@ class Series:
         self.names = names
         self.family = family
         self.law = law
+        self.code = law_code(family, law)
         self.max_gap = max_gap
         self.source = source
         capacity = max(_CAPACITY, 2 * len(stamps))

@@ -27,6 +27,7 @@ from numpy.typing import NDArray
 
 from geotypes import rules
 from geotypes._relation import CoordRelation, Relation, _new, _set_names, _set_numbers
+from geotypes._relation import _accel as _accel_module
 from geotypes.graph import _plan
 from geotypes.graph._errors import (
     GraphDisconnectedError,
@@ -37,7 +38,7 @@ from geotypes.graph._errors import (
     GraphUnknownError,
 )
 from geotypes.graph._plan import Plan, Rel, describe
-from geotypes.graph._series import Problem, Series, State, interpolate, locate, log_se3
+from geotypes.graph._series import Problem, Series, State, at_one, interpolate, locate, log_se3
 from geotypes.graph._series import valid as _valid
 from geotypes.graph._stamped import Difference, Readiness, Stamped
 from geotypes.graph._store import (
@@ -145,14 +146,30 @@ _Item = Series | _Static
 
 
 class _Run:
-    """A compiled plan and the stored items it loads."""
+    """A compiled plan and the stored items it loads: ``items`` (entry number, series or
+    None, static relation or None) for the single-stamp path, valid until the graph's
+    structure changes (which drops every run)."""
 
-    __slots__ = ("entries", "plan", "run")
+    __slots__ = ("entries", "items", "plan", "run")
 
-    def __init__(self, plan: Plan, run: Callable[[dict[int, Any]], Any]) -> None:
+    def __init__(
+        self, plan: Plan, run: Callable[[dict[int, Any]], Any], items: Mapping[int, _Item]
+    ) -> None:
         self.plan = plan
         self.run = run
         self.entries = plan.entries
+        self.items: tuple[tuple[int, Series | None, Any, type | None], ...] = tuple(
+            (number, item, None, _CLASSES[item.kind])
+            if isinstance(item, Series)
+            else (number, None, item.relation, None)
+            for number in plan.entries
+            if (item := items.get(number)) is not None
+        )
+
+
+#: The compiled single-stamp kernel (``_accel.series_at``), or None: pure Python
+#: (``_series.at_one``, the same formulas from the precomputed rows).
+_series_at: Callable[..., Any] | None = getattr(_accel_module, "series_at", None)
 
 
 class TemporalRelationGraph:
@@ -490,7 +507,7 @@ class TemporalRelationGraph:
         for slot, name in zip(slots, names, strict=True):
             _check_name(operation, slot, name)
         plan = graph._plans().plan(kind, names, operation)
-        found = _Run(plan, _compile(plan))
+        found = _Run(plan, _compile(plan), self._items)
         self._runs[key] = found
         return found
 
@@ -601,6 +618,16 @@ class TemporalRelationGraph:
         fixed_body: str | None = None,
         estimate: Difference | None = None,
     ) -> Stamped[Any]:
+        if (
+            type(at) is int
+            and source_at is None
+            and fixed_body is None
+            and estimate is None
+            and (run := self._runs.get((kind, names))) is not None  # read without the lock
+        ):
+            found = _single(run, at)
+            if found is not None:
+                return found
         operation = f"TemporalRelationGraph.{kind}"
         t, scalar = _stamps(operation, "at", at)
         if source_at is not None or fixed_body is not None:
@@ -1108,6 +1135,38 @@ class TemporalRelationGraph:
             f"TemporalRelationGraph({series} series, {len(self._items) - series} static, "
             f"window_ns={self.window_ns})"
         )
+
+
+def _single(run: _Run, t: int) -> Stamped[Any] | None:
+    """The query of a compiled plan at one stamp, or None when the general path must
+    answer (a refusal, a shape error, a stamp out of int64): each series' relation at t
+    made by the single-stamp kernel (no numpy call, no validation: the numbers are the
+    interpolation of valid samples), then the plan run once. The items of a run are those
+    of its structure; each series' state is read once (a consistent sample)."""
+    objects: dict[int, Any] = {}
+    timed = False
+    kernel = _series_at
+    for number, series, static, cls in run.items:
+        if series is None:
+            objects[number] = static
+            continue
+        state = series._state
+        if kernel is not None:
+            relation = kernel(
+                state.stamps, state.numbers, t, series.code, series.max_gap, cls, series.names
+            )
+        else:
+            numbers = at_one(state, series.family, series.law, series.max_gap, t)
+            relation = None if numbers is None else _relation_of(series.kind, series.names, numbers)
+        if relation is None:
+            return None
+        objects[number] = relation
+        timed = True
+    try:
+        result = run.run(objects)
+    except ValueError:
+        return None
+    return Stamped(result, t if timed else None)
 
 
 @contextlib.contextmanager
