@@ -654,11 +654,19 @@ def stub_graph() -> list[str]:
 
 
 #: TemporalRelationGraph's extra keywords per query (time.md): time travel for poses,
-#: declared estimates for velocities.
+#: declared estimates for velocities and accelerations.
 TEMPORAL_EXTRA = {
     "pose": ("source_at: _Stamps | None = None", "fixed_body: str | None = None"),
     **dict.fromkeys(
-        ("linear_velocity", "angular_velocity", "twist"), ("estimate: Difference | None = None",)
+        (
+            "linear_velocity",
+            "angular_velocity",
+            "twist",
+            "angular_acceleration",
+            "linear_acceleration",
+            "spatial_acceleration",
+        ),
+        ("estimate: Difference | None = None",),
     ),
 }
 

@@ -1916,9 +1916,9 @@ TIME_MESSAGES: Final[dict[str, str]] = {
     "geo-time-estimate": "{operation}: {why}",
     "geo-time-moving-frame": (
         "{operation}: differentiating the {relation} in the coordinate frame {coord_frame}, "
-        "which is fixed to {frame_body}, not to the reference body {ref_body}: the derivative "
-        "of a vector in a moving frame is not its velocity (ask it in a frame of {ref_body} "
-        "and change the coordinate frame afterwards)"
+        "which is fixed to {frame_body}, not to {fixed_to}: the derivative of a vector in a "
+        "moving frame is not its {derivative} (ask it in a frame of {fixed_to} and change the "
+        "coordinate frame afterwards)"
     ),
     "geo-time-stamp": "{operation}: {what} must be integer nanoseconds, given {value}",
     "geo-time-interpolation": (
@@ -1926,6 +1926,51 @@ TIME_MESSAGES: Final[dict[str, str]] = {
         "a {family} series allows {allowed}"
     ),
 }
+
+#: The reasons (``why``) of a geo-time-estimate refusal, and the bodies a moving frame
+#: should be fixed to (``fixed_to`` of geo-time-moving-frame), by case: velocities are
+#: differences of poses, accelerations differences of velocities (dynamics.md: a body or
+#: spatial twist differentiates to a spatial acceleration, a mixed twist to the
+#: classical pair, an angular velocity in a frame of either body to its angular
+#: acceleration).
+TIME_ESTIMATE_WHY: Final[dict[str, str]] = {
+    "velocity-needed": (
+        "the {needed} is not derivable from stored velocities ({error}); declare an "
+        "estimate from the stored poses: estimate=Difference(interval_ns=...)"
+    ),
+    "acceleration-needed": (
+        "the {needed} is not derivable from stored accelerations ({error}); declare an "
+        "estimate from the stored velocities: estimate=Difference(interval_ns=...)"
+    ),
+    "frame-unknown": (
+        "the {needed}: the coordinate frame {coord_frame} is fixed to no body the graph "
+        "knows (attach it: tg.attach(body, orientation_frames=[...]))"
+    ),
+    "classical-point": (
+        "the {needed}: the point {point} must be fixed to {body} (a classical acceleration "
+        "is the second derivative of the position of a material point of {body})"
+    ),
+    "spatial-mixed": (
+        "the {needed}: a mixed twist (point fixed to {body}, coordinate frame to "
+        "{ref_body}) differentiates to the classical pair, not to a spatial acceleration: "
+        "ask linear_acceleration and angular_acceleration with estimate=, then "
+        "SpatialAccelerationCoord.from_classical"
+    ),
+    "spatial-form": (
+        "the {needed} is the derivative of no twist form: a body twist (point and "
+        "coordinate frame fixed to {body}) or a spatial twist (point and coordinate frame "
+        "fixed to {ref_body}) differentiates to a spatial acceleration"
+    ),
+}
+
+#: ``fixed_to`` of geo-time-moving-frame, by what is differentiated.
+TIME_FIXED_TO: Final[dict[str, str]] = {
+    "position": "the reference body {ref_body}",
+    "linear velocity": "the reference body {ref_body}",
+    "angular velocity": "{body} or {ref_body}",
+    "twist": "{body} (a body twist) or {ref_body} (a spatial twist)",
+}
+
 
 #: The interpolation laws of each family of series (the first is the default), each the
 #: inverse of one ``integrate`` form: "mixed" (lerp + slerp, a constant mixed twist),
@@ -1956,6 +2001,11 @@ def time_laws(family: str) -> tuple[str, ...]:
     if "Force" in family:  # specific forces: read at their own stamps (dynamics.md)
         return ("none", "linear", "hold")
     return TIME_OTHER_LAWS
+
+
+def format_estimate_why(case: str, **fields: str) -> str:
+    """The ``why`` of a geo-time-estimate refusal (``TIME_ESTIMATE_WHY``)."""
+    return TIME_ESTIMATE_WHY[case].format(**fields)
 
 
 def format_time(code: str, **fields: str) -> str:

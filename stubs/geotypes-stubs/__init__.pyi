@@ -1955,37 +1955,37 @@ class TemporalRelationGraph:
     def wrench(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[WrenchCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The wrench on body applied by ref_body, reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
-    def angular_acceleration(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    def angular_acceleration(self, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def angular_acceleration(  # type: ignore[overload-cannot-match]
-        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+        self, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
     ) -> Stamped[AngularAccelerationCoord[Any, Any, Any]]: ...
     @overload
-    def angular_acceleration(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    def angular_acceleration(self, frame: Frame[Any, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularAccelerationCoord[_LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
-    def angular_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[AngularAccelerationCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+    def angular_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[AngularAccelerationCoord[Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The angular acceleration of body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
-    def linear_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    def linear_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def linear_acceleration(  # type: ignore[overload-cannot-match]
-        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
     ) -> Stamped[LinearAccelerationCoord[Any, Any, Any, Any]]: ...
     @overload
-    def linear_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    def linear_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
-    def linear_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[LinearAccelerationCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+    def linear_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[LinearAccelerationCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The linear (classical) acceleration of point|body w.r.t. ref_body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     @overload
-    def spatial_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps) -> Stamped[SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    def spatial_acceleration(self, point: _LitPoint, body: _LitBody, ref_body: _LitRefBody, coord_frame: _LitCoordFrame, *, at: _Stamps, estimate: Difference | None = None) -> Stamped[SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
     def spatial_acceleration(  # type: ignore[overload-cannot-match]
-        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps
+        self, point: str, body: str, ref_body: str, coord_frame: str, *, at: _Stamps, estimate: Difference | None = None
     ) -> Stamped[SpatialAccelerationCoord[Any, Any, Any, Any]]: ...
     @overload
-    def spatial_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps) -> Stamped[SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
+    def spatial_acceleration(self, frame: Frame[_LitPoint, _LitBody], ref: Frame[Any, _LitRefBody], /, *, coord: Frame[_LitCoordFrame, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[SpatialAccelerationCoord[_LitPoint, _LitBody, _LitRefBody, _LitCoordFrame]]: ...
     @overload
-    def spatial_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps) -> Stamped[SpatialAccelerationCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
+    def spatial_acceleration(self, frame: Frame[Any, Any], ref: Frame[Any, Any], /, *, coord: Frame[Any, Any], at: _Stamps, estimate: Difference | None = None) -> Stamped[SpatialAccelerationCoord[Any, Any, Any, Any]]:  # type: ignore[overload-cannot-match]
         """The spatial acceleration of body w.r.t. ref_body, reference point point|body, in coordinate frame [coord_frame] at ``at`` (a stamp or N), as Stamped."""
     def snapshot(self, at: int) -> RelationGraph:
         """Every relation at one stamp, as a RelationGraph."""

@@ -70,8 +70,14 @@ __all__ = ["Difference", "Readiness", "Stamped", "TemporalRelationGraph"]
 
 Stamps = NDArray[np.int64]
 
-#: The velocity queries an estimate can answer.
+#: The velocity queries an estimate can answer (differences of poses).
 _VELOCITIES = ("linear_velocity", "angular_velocity", "twist")
+
+#: The acceleration queries an estimate can answer (differences of velocities).
+_ACCELERATIONS = ("angular_acceleration", "linear_acceleration", "spatial_acceleration")
+
+#: Every query an ``estimate=Difference(...)`` can answer.
+_ESTIMATED = _VELOCITIES + _ACCELERATIONS
 
 #: The queries that can travel in time (tf2's lookupTransform with a fixed frame).
 _TRAVEL = ("pose",)
@@ -637,7 +643,7 @@ class TemporalRelationGraph:
         try:
             relation, timed = self._evaluate(operation, kind, names, t, scalar)
         except (GraphMissingError, GraphDisconnectedError) as error:
-            if kind not in _VELOCITIES:
+            if kind not in _ESTIMATED:
                 raise
             if estimate is None:
                 raise self._needs_estimate(operation, kind, names, error) from None
@@ -650,10 +656,8 @@ class TemporalRelationGraph:
         self, operation: str, kind: str, names: tuple[str, ...], error: Exception
     ) -> TimeEstimateError:
         needed = describe(Rel(_plan.query_kind(kind, True), names))
-        why = (
-            f"the {needed} is not derivable from stored velocities ({error}); declare an "
-            "estimate from the stored poses: estimate=Difference(interval_ns=...)"
-        )
+        case = "acceleration-needed" if kind in _ACCELERATIONS else "velocity-needed"
+        why = rules.format_estimate_why(case, needed=needed, error=str(error))
         return TimeEstimateError(
             rules.format_time("geo-time-estimate", operation=operation, why=why),
             operation=operation,
@@ -673,7 +677,10 @@ class TemporalRelationGraph:
     def _estimate_plan(
         self, operation: str, kind: str, names: tuple[str, ...]
     ) -> tuple[str, str, tuple[str, ...]]:
-        """(form, query kind, names) of the pose or orientation (position) to difference."""
+        """(form, query kind, names) of the pose or orientation (position) to difference,
+        or of the velocity (twist) for an acceleration."""
+        if kind in _ACCELERATIONS:
+            return self._acceleration_plan(operation, kind, names)
         needed = describe(Rel(_plan.query_kind(kind, True), names))
         with self._lock:
             if kind == "angular_velocity":
@@ -698,19 +705,7 @@ class TemporalRelationGraph:
         if kind == "linear_velocity":
             if coord_body != ref_body:
                 relation = f"position of {point}|{body} w.r.t. {ref_body}"
-                raise TimeMovingFrameError(
-                    rules.format_time(
-                        "geo-time-moving-frame",
-                        operation=operation,
-                        relation=relation,
-                        coord_frame=rules.quote(coord),
-                        frame_body=rules.quote(str(coord_body)),
-                        ref_body=rules.quote(ref_body),
-                    ),
-                    operation=operation,
-                    relation=relation,
-                    coord_frame=coord,
-                )
+                raise _moving_frame(operation, "position", relation, coord, coord_body, names)
             if point_body != body or point_f is None:
                 raise refuse(
                     f"the {needed}: the point {rules.quote(str(point))} must be fixed to "
@@ -743,6 +738,71 @@ class TemporalRelationGraph:
             f"{rules.quote(body)}, coordinate frame to {rules.quote(ref_body)}) or a spatial "
             f"twist (point and coordinate frame fixed to {rules.quote(ref_body)})"
         )
+
+    def _acceleration_plan(
+        self, operation: str, kind: str, names: tuple[str, ...]
+    ) -> tuple[str, str, tuple[str, ...]]:
+        """(form, velocity query kind, names) whose difference is the acceleration
+        (dynamics.md, "Where accelerations come from"): the angular velocity in a frame of
+        either body (its derivative is the angular acceleration in that frame: R^T alpha,
+        as [w] w = 0); the velocity of a material point of the body in a frame of the
+        reference (the classical acceleration); a body or a spatial twist (its derivative
+        is the spatial acceleration at its point, in its frame)."""
+        needed = describe(Rel(_plan.query_kind(kind, True), names))
+        with self._lock:
+            if kind == "angular_acceleration":
+                point, (body, ref_body, coord) = None, names
+            else:
+                point, body, ref_body, coord = names
+            coord_body = self._body_of("frame", coord)
+            point_body = None if point is None else self._body_of("point", point)
+        quoted = {
+            "needed": needed,
+            "body": rules.quote(body),
+            "ref_body": rules.quote(ref_body),
+            "coord_frame": rules.quote(coord),
+            "point": rules.quote(str(point)),
+        }
+
+        def refuse(case: str) -> TimeEstimateError:
+            return TimeEstimateError(
+                rules.format_time(
+                    "geo-time-estimate",
+                    operation=operation,
+                    why=rules.format_estimate_why(case, **quoted),
+                ),
+                operation=operation,
+                needed=needed,
+            )
+
+        if coord_body is None:
+            raise refuse("frame-unknown")
+        if kind == "angular_acceleration":
+            what, relation = "angular velocity", f"angular velocity of {body} w.r.t. {ref_body}"
+            fixed: tuple[str, ...] = (body, ref_body)
+        elif kind == "linear_acceleration":
+            what = "linear velocity"
+            relation = f"linear velocity of {point}|{body} w.r.t. {ref_body}"
+            fixed = (ref_body,)
+        else:
+            what, relation = "twist", f"twist of {point}|{body} w.r.t. {ref_body}"
+            fixed = (body, ref_body)
+        if coord_body not in fixed:
+            raise _moving_frame(operation, what, relation, coord, coord_body, names)
+        if kind == "angular_acceleration":
+            form = "body" if coord_body == body else "mixed"
+            return form, "angular_velocity", names
+        if kind == "linear_acceleration":
+            if point_body != body:
+                raise refuse("classical-point")
+            return "mixed", "linear_velocity", names
+        if point_body == body and coord_body == body:
+            return "body", "twist", names
+        if point_body == ref_body and coord_body == ref_body:
+            return "spatial", "twist", names
+        if point_body == body:
+            raise refuse("spatial-mixed")
+        raise refuse("spatial-form")
 
     def _estimate(
         self,
@@ -780,7 +840,9 @@ class TemporalRelationGraph:
         n = 1 if scalar else len(t1)
         a, b = x[:n], x[n:]
         dt = interval * 1e-9
-        if base == "position":
+        if kind in _ACCELERATIONS:
+            out = (b - a) / dt  # the exact inverse of a constant acceleration's integral
+        elif base == "position":
             out = (b - a) / dt
         elif base == "orientation":
             if form == "body":
@@ -1073,16 +1135,21 @@ class TemporalRelationGraph:
         try:
             run, loads = self._prepare(kind, full)
         except (GraphMissingError, GraphDisconnectedError):
-            if kind not in _VELOCITIES or estimate is None:
+            if kind not in _ESTIMATED or estimate is None:
                 raise
             form, base, base_names = self._estimate_plan(operation, kind, full)
             base_names = _pinned(base, base_names)
             interval = estimate.interval_ns
+            why = (
+                f"the derivative of the {base.replace('_', ' ')} in its {form} form"
+                if kind in _ACCELERATIONS
+                else f"the inverse of integrate's {form} form"
+            )
             lines.append(
                 f"# estimate: {rules.quote(form)} finite difference of the "
                 f"{describe(Rel(_plan.query_kind(base, True), base_names))} over "
                 f"[t - {interval // 2}, t + {interval - interval // 2}] ns, stamped at t "
-                f"(the inverse of integrate's {form} form)"
+                f"({why})"
             )
             run, loads = self._prepare(base, base_names)
         at_t: dict[int, Relation] = {}
@@ -1169,6 +1236,37 @@ def _single(run: _Run, t: int) -> Stamped[Any] | None:
     return Stamped(result, t if timed else None)
 
 
+def _moving_frame(
+    operation: str,
+    what: str,
+    relation: str,
+    coord: str,
+    coord_body: str | None,
+    names: tuple[str, ...],
+) -> TimeMovingFrameError:
+    """geo-time-moving-frame: differentiating ``what`` in a frame fixed to no body the
+    derivative allows (``rules.TIME_FIXED_TO``)."""
+    body, ref_body = (names[0], names[1]) if what == "angular velocity" else names[1:3]
+    fixed_to = rules.TIME_FIXED_TO[what].format(
+        body=rules.quote(body), ref_body=rules.quote(ref_body)
+    )
+    derivative = "velocity" if what == "position" else "acceleration"
+    return TimeMovingFrameError(
+        rules.format_time(
+            "geo-time-moving-frame",
+            operation=operation,
+            relation=relation,
+            coord_frame=rules.quote(coord),
+            frame_body=rules.quote(str(coord_body)),
+            fixed_to=fixed_to,
+            derivative=derivative,
+        ),
+        operation=operation,
+        relation=relation,
+        coord_frame=coord,
+    )
+
+
 @contextlib.contextmanager
 def _relabelled(operation: str) -> Iterator[None]:
     """A refusal of the underlying ``RelationGraph.add`` named as the temporal call."""
@@ -1222,7 +1320,7 @@ def _install_queries() -> None:
         extra, passed = "", ""
         if kind in _TRAVEL:
             extra, passed = ", source_at=None, fixed_body=None", ", source_at, fixed_body"
-        elif kind in _VELOCITIES:
+        elif kind in _ESTIMATED:
             extra, passed = ", estimate=None", ", estimate=estimate"
         frames = f"_by_frames({kind!r}, {relation!r}, ({', '.join(slots)},), coord)"
         source = (
