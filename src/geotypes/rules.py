@@ -1866,7 +1866,10 @@ TIME_CODES: Final[tuple[Code, ...]] = (
     Code("geo-time-duplicate", "an append at an existing stamp with other numbers"),
     Code("geo-time-static", "a stamp for a static relation, or a series for static semantics"),
     Code("geo-time-fixed-body", "time travel whose derivation does not pass the fixed body"),
-    Code("geo-time-estimate", "a velocity that needs an estimate, or an estimate off the data"),
+    Code(
+        "geo-time-estimate",
+        "a velocity or acceleration that needs an estimate, or an estimate off the data",
+    ),
     Code("geo-time-moving-frame", "differentiating a vector in a frame that moves with it"),
     Code("geo-time-stamp", "a float or non-integer stamp"),
     Code("geo-time-interpolation", "an interpolation law that does not fit the series' kind"),
