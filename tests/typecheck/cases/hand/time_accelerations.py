@@ -41,10 +41,12 @@ def correct_queries() -> None:
     assert acceleration.source is not None
 
 
-def broken_classical_with_another_twist(tg: TemporalRelationGraph) -> None:
+def broken_classical_with_another_twist() -> None:
+    tg = build()
     d = Difference(10**6)
-    acceleration = tg.spatial_acceleration("t", "Tool", "World", "t", at=5, estimate=d).relation
-    twist = tg.twist("w", "Tool", "World", "w", at=5).relation
+    at = 5 * 10**8
+    acceleration = tg.spatial_acceleration("t", "Tool", "World", "t", at=at, estimate=d).relation
+    twist = TwistCoord("w", "Tool", "World", "w", np.zeros(6))  # another point and frame
     # E[geo-point]: SpatialAccelerationCoord.classical: the point of the argument must equal the point of the subject (expected "t", given "w")
     # E[geo-coord-frame]: SpatialAccelerationCoord.classical: the coordinate frame of the argument must equal the coordinate frame of the subject (expected "t", given "w")
     acceleration.classical(twist)
