@@ -8,6 +8,8 @@ from typing import Any
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from geotypes import (
@@ -155,3 +157,44 @@ def test_kernel_declines_what_is_not_plain() -> None:
     bad = numbers.copy()
     bad[1, 0, 3] = np.inf
     assert KERNEL(stamps, bad, 5, 0, None, cls, names) is None
+
+
+rotvec = st.lists(st.floats(-4.0, 4.0), min_size=3, max_size=3)
+position = st.lists(st.floats(-10.0, 10.0), min_size=3, max_size=3)
+
+
+@pytest.mark.skipif(KERNEL is None, reason="the accelerator is not built")
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(st.tuples(rotvec, position), min_size=2, max_size=2),
+    st.integers(1, 10**9 - 1),
+    st.sampled_from(["mixed", "screw"]),
+    st.booleans(),
+)
+def test_kernel_equals_the_python_path(
+    samples: list[tuple[list[float], list[float]]], t: int, law: str, near_pi: bool
+) -> None:
+    """The compiled kernel and the pure-Python rows agree within 1e-12 on random segments
+    (rotations up to pi between the samples, and just short of pi)."""
+    from geotypes.graph._series import Series, at_one, law_code
+    from geotypes.graph._store import _CLASSES
+
+    numbers = poses([r for r, _ in samples], [p for _, p in samples])
+    if near_pi:
+        turn = Rotation.from_rotvec(
+            np.array(samples[1][0]) / max(1e-9, np.linalg.norm(samples[1][0])) * (np.pi - 1e-6)
+        )
+        numbers[1, :3, :3] = numbers[0, :3, :3] @ turn.as_matrix()
+    stamps = np.array([0, 10**9], dtype=np.int64)
+    for family, values in (("Pose", numbers), ("Orientation", numbers[:, :3, :3].copy())):
+        kind = f"{family}Coord"
+        series = Series(kind, (), family, law, None, None, stamps, values)
+        state = series.state
+        expected = at_one(state, family, law, None, t)
+        assert KERNEL is not None
+        got = KERNEL(
+            state.stamps, state.numbers, t, law_code(family, law), None, _CLASSES[kind], ()
+        )
+        assert expected is not None
+        assert got is not None
+        np.testing.assert_allclose(np.asarray(got._numbers), expected, rtol=0, atol=1e-12)
