@@ -162,6 +162,31 @@ class State:
             rows[key] = cached
         return cached
 
+    def affine(self, family: str, law: str, k: int) -> tuple[Array, float]:
+        """(T, theta) of segment ``k``: X_k exp(s xi_k), flattened, is
+        [1, s, alpha, beta, gamma] @ T (the terms of ``row`` in place), so one stamp costs
+        one small product. Cached by the segment's first stamp, as ``row``."""
+        rows: dict[int, tuple[Array, float]] = self.cache.setdefault(
+            f"rows:affine:{family}:{law}", {}
+        )
+        key = int(self.stamps[k])
+        found = rows.get(key)
+        if found is None:
+            row = np.asarray(self.row(family, law, k))
+            if family == "Orientation":
+                terms = np.zeros((5, 9))
+                terms[0], terms[2], terms[3] = row[:9], row[9:18], row[18:27]
+            else:
+                terms = np.zeros((5, 16))
+                terms[0, _ROTATION], terms[0, _POSITION], terms[0, 15] = row[:9], row[9:12], 1.0
+                terms[2, _ROTATION], terms[3, _ROTATION] = row[12:21], row[21:30]
+                terms[1, _POSITION] = row[30:33]
+                if law == "screw":
+                    terms[3, _POSITION], terms[4, _POSITION] = row[33:36], row[36:39]
+            found = (terms, float(row[-1]))
+            rows[key] = found
+        return found
+
     def carried(self, stamps: Stamps, numbers: Array) -> State:
         """A later state of the same samples plus newer ones (or fewer older ones): the
         per-segment rows stay valid (they are keyed by stamp), nothing else does."""
@@ -183,6 +208,10 @@ class State:
             self.cache[key] = found
         return found
 
+
+#: Where the rotation and the position sit in a flattened 4x4 pose.
+_ROTATION: Final = [0, 1, 2, 4, 5, 6, 8, 9, 10]
+_POSITION: Final = [3, 7, 11]
 
 #: The terms of X_k exp(s xi_k), xi_k = [rho; phi], K = [phi]x, theta = |phi|, in the
 #: columns of one row per sample: R_k (9), p_k (3, poses), R_k K (9), R_k K^2 (9), then
@@ -330,27 +359,10 @@ def interpolate(state: State, family: str, law: str, where: Located, scalar: boo
         if law == "linear":
             one: Array = x[k] + s * (x[k + 1] - x[k])
             return one
-        row = state.row(family, law, k)
-        alpha, beta, gamma = _coefficients_one(s, row[-1])
-        start = 12 if family == "Pose" else 9
-        r = [row[i] + alpha * row[start + i] + beta * row[start + 9 + i] for i in range(9)]
-        if family == "Orientation":
-            return np.array((r[0:3], r[3:6], r[6:9]))
-        if law == "screw":
-            p = [
-                row[9 + i] + s * row[30 + i] + beta * row[33 + i] + gamma * row[36 + i]
-                for i in range(3)
-            ]
-        else:
-            p = [row[9 + i] + s * row[30 + i] for i in range(3)]
-        return np.array(
-            (
-                (r[0], r[1], r[2], p[0]),
-                (r[3], r[4], r[5], p[1]),
-                (r[6], r[7], r[8], p[2]),
-                (0.0, 0.0, 0.0, 1.0),
-            )
-        )
+        terms, theta = state.affine(family, law, k)
+        alpha, beta, gamma = _coefficients_one(s, theta)
+        flat: Array = np.dot((1.0, s, alpha, beta, gamma), terms)
+        return flat.reshape((4, 4) if family == "Pose" else (3, 3))
     if law in ("hold", "none"):
         held: Array = x[k]
         return held
