@@ -626,6 +626,7 @@ class TemporalRelationGraph:
     ) -> Stamped[Any]:
         if (
             type(at) is int
+            and -(2**63) <= at < 2**63
             and source_at is None
             and fixed_body is None
             and estimate is None
