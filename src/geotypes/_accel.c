@@ -951,7 +951,93 @@ set_memo(PyObject *module, PyObject *enabled)
     return previous;
 }
 
+/* Copy a plain 4x4 float64 array into x (row-major); 0 if it is not one. */
+static int
+load_pose(PyObject *object, double *x)
+{
+    if (!PyArray_CheckExact(object)) {
+        return 0;
+    }
+    PyArrayObject *array = (PyArrayObject *)object;
+    if (PyArray_NDIM(array) != 2 || PyArray_TYPE(array) != NPY_DOUBLE ||
+        !PyArray_ISNOTSWAPPED(array) || PyArray_DIM(array, 0) != 4 || PyArray_DIM(array, 1) != 4) {
+        return 0;
+    }
+    const npy_intp s0 = PyArray_STRIDE(array, 0), s1 = PyArray_STRIDE(array, 1);
+    const char *data = PyArray_BYTES(array);
+    for (int i = 0; i < 4; i++) {
+        for (int j = 0; j < 4; j++) {
+            memcpy(x + i * 4 + j, data + i * s0 + j * s1, sizeof(double));
+        }
+    }
+    return 1;
+}
+
+/* fold_poses(numbers, inverted): R_0 = N_0, R_k = N_k R_(k-1), with N_k the k-th 4x4
+ * pose (or its inverse [R^T, -R^T t; 0 1] where inverted[k]): the kernels of a chain of
+ * compose (and inverse) calls on single poses, in the same order. None if one is not a
+ * plain 4x4 float64 array or the result is not finite: Python then runs the kernels. */
+static PyObject *
+fold_poses(PyObject *module, PyObject *args)
+{
+    PyObject *numbers, *inverted;
+    if (!PyArg_ParseTuple(args, "O!O!", &PyList_Type, &numbers, &PyTuple_Type, &inverted)) {
+        return NULL;
+    }
+    Py_ssize_t n = PyList_GET_SIZE(numbers);
+    if (n == 0 || PyTuple_GET_SIZE(inverted) != n) {
+        PyErr_SetString(PyExc_ValueError, "fold_poses: one inverted flag per pose, at least one");
+        return NULL;
+    }
+    double running[16], given[16], flipped[16], next[16];
+    for (Py_ssize_t k = 0; k < n; k++) {
+        if (!load_pose(PyList_GET_ITEM(numbers, k), given)) {
+            Py_RETURN_NONE;
+        }
+        const double *m = given;
+        int flip = PyObject_IsTrue(PyTuple_GET_ITEM(inverted, k));
+        if (flip < 0) {
+            return NULL;
+        }
+        if (flip) {
+            const double *a = given;
+            for (int i = 0; i < 3; i++) {
+                for (int j = 0; j < 3; j++) {
+                    flipped[i * 4 + j] = a[j * 4 + i];
+                }
+                flipped[i * 4 + 3] = -(a[i] * a[3] + a[4 + i] * a[7] + a[8 + i] * a[11]);
+            }
+            flipped[12] = 0.0, flipped[13] = 0.0, flipped[14] = 0.0, flipped[15] = 1.0;
+            m = flipped;
+        }
+        if (k == 0) {
+            memcpy(running, m, sizeof(running));
+        }
+        else {
+            matmul(m, running, next, 4); /* M_other M, as K_MATMUL_OTHER_SELF */
+            memcpy(running, next, sizeof(running));
+        }
+    }
+    for (int i = 0; i < 16; i++) {
+        if (!isfinite(running[i])) {
+            Py_RETURN_NONE;
+        }
+    }
+    npy_intp dims[2] = {4, 4};
+    PyObject *out = PyArray_SimpleNew(2, dims, NPY_DOUBLE);
+    if (out == NULL) {
+        return NULL;
+    }
+    memcpy(PyArray_DATA((PyArrayObject *)out), running, sizeof(running));
+    return out;
+}
+
 static PyMethodDef module_methods[] = {
+    {"fold_poses", fold_poses, METH_VARARGS,
+     "fold_poses(numbers, inverted, /)\n--\n\n"
+     "The numbers of a chain of compose calls on single 4x4 poses (each inverted where\n"
+     "inverted says), left to right: N_k ... N_1 N_0; None if one is not a plain 4x4\n"
+     "float64 array or the result is not finite."},
     {"set_memo", set_memo, METH_O,
      "set_memo(enabled, /)\n--\n\n"
      "Whether operations reuse the verdict and result names of their last operands' names\n"

@@ -313,18 +313,41 @@ def _slot_property(index: int, slot: str) -> property:
     return property(get, doc=f"The {rules.SLOT_LABELS[slot]} (a name).")
 
 
+_Pinned = tuple[int, int, rules.Constraint] | None
+#: Each row's pinned constraint with its two slots' indexes (``_pinned``), by row name.
+_PINNED: dict[str, _Pinned] = {}
+
+
+def _pinned(row: rules.Relation) -> _Pinned:
+    """A row's pinned constraint with its two slots' indexes (computed once per row)."""
+    found = _PINNED.get(row.name, ())
+    if found == ():
+        constraint = row.pinned_constraint
+        found = None
+        if constraint is not None:
+            given, expected = (
+                row.slots.index(ref[1]) for ref in (constraint.given, constraint.expected)
+            )
+            found = given, expected, constraint
+        _PINNED[row.name] = found
+    return found  # type: ignore[return-value]  # () was replaced
+
+
 def _init(self: Relation, names: tuple[object, ...]) -> None:
     """Check the names and the pinned coordinate frame, and store the names."""
     row = self._row
     checked = _validate.check_names(row, names)
-    pinned = row.pinned_constraint
+    pinned = _pinned(row)
     if pinned is not None:
-        got = checked[row.slots.index(pinned.given[1])]
-        want = checked[row.slots.index(pinned.expected[1])]
+        given, expected, constraint = pinned
+        got = checked[given]
+        want = checked[expected]
         if got != want:
             raise SemanticError(
-                rules.format_violation(None, row.name, pinned, rules.quote(want), rules.quote(got)),
-                code=pinned.family,
+                rules.format_violation(
+                    None, row.name, constraint, rules.quote(want), rules.quote(got)
+                ),
+                code=constraint.family,
                 operation=row.name,
                 expected=want,
                 given=got,

@@ -119,6 +119,16 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
     shape = relation.shape
     if shape is None:
         raise TypeError(f"{relation.name} is a semantic relation: it has no numbers")
+    if (
+        type(value) is np.ndarray
+        and value.shape == shape
+        and value.dtype == np.float64
+        and shape in _ROTATION_SLOTS
+    ):  # one rotation or pose as float64: the checks on Python floats (a fraction of numpy's)
+        copy = value.copy()
+        if _exact_proper(copy.ravel().tolist(), _ROTATION_SLOTS[shape], _TOLERANCE.get()):
+            copy.flags.writeable = False
+            return copy
     array = check_array(relation.name, "the numbers", shape, value, batch=True)
     if shape in ((3, 3), (4, 4)) and not (array.ndim > 2 and _batch_is_proper(array)):
         if shape == (3, 3):  # one rotation, or a batch with a bad element: find and name it
@@ -127,6 +137,44 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
             _check_homogeneous(relation.name, array)
     array.flags.writeable = False
     return array
+
+
+#: The shapes with a rotation block, and where its nine entries and the bottom row (a
+#: pose's, [0, 0, 0, 1]) are in the flattened matrix.
+_ROTATION_SLOTS: Final = {
+    (3, 3): ((0, 1, 2, 3, 4, 5, 6, 7, 8), ()),
+    (4, 4): ((0, 1, 2, 4, 5, 6, 8, 9, 10), (12, 13, 14, 15)),
+}
+
+
+def _exact_proper(
+    flat: list[float], slots: tuple[tuple[int, ...], tuple[int, ...]], tolerance: float
+) -> bool:
+    """Whether one rotation or pose (its entries, row-major) passes every check with
+    nothing to change: finite, a bottom row of exactly [0, 0, 0, 1], max|RᵀR - I| at
+    most half of ``EXACT_ROTATION`` (so not projected), |det R - 1| within the tolerance.
+
+    False sends ``check_numbers`` to the checks on arrays, which decide (and name the
+    error, project a drifted rotation, make a bottom row exact): this only spares them
+    a matrix that needs none of it."""
+    if not math.isfinite(sum(flat)):  # a nan or an inf (or a sum that overflows)
+        return False
+    rotation, bottom = slots
+    if bottom and [flat[k] for k in bottom] != [0.0, 0.0, 0.0, 1.0]:
+        return False
+    a, b, c, d, e, f, g, h, i = (flat[k] for k in rotation)
+    deviation = max(
+        abs(a * a + d * d + g * g - 1.0),
+        abs(b * b + e * e + h * h - 1.0),
+        abs(c * c + f * f + i * i - 1.0),
+        abs(a * b + d * e + g * h),
+        abs(a * c + d * f + g * i),
+        abs(b * c + e * f + h * i),
+    )
+    if not deviation <= EXACT_ROTATION / 2:
+        return False
+    det = a * (e * i - f * h) - b * (d * i - f * g) + c * (d * h - e * g)
+    return abs(det - 1.0) <= tolerance
 
 
 #: Matrices per block of the batched check: its temporaries stay in the cache.

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from geotypes import rules
-from geotypes.graph._plan import RIGID, Plan, Rel, describe, show
+from geotypes.graph._plan import RIGID, Plan, Rel, describe, show, unfold
 
 __all__ = ["explain_code"]
 
@@ -65,6 +65,7 @@ def _numbers(value: Any) -> str:
 
 def explain_code(plan: Plan, kind: str, entries: Mapping[int, Any]) -> str:
     """The geotypes code of ``plan`` (a query of ``kind``)."""
+    plan = unfold(plan)  # every relation of a folded chain, one compose per line
     query = plan.query
     doc = (
         f"RelationGraph.{kind}({_names(query, _asked(query))}): {plan.cost} operation"

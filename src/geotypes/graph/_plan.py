@@ -20,6 +20,8 @@ from __future__ import annotations
 import contextlib
 import difflib
 import heapq
+import itertools
+import operator
 import re
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -45,6 +47,7 @@ __all__ = [
     "Step",
     "describe",
     "query_kind",
+    "unfold",
 ]
 
 #: Query name -> the semantic relation it returns (the Coord twin for numbers).
@@ -143,7 +146,18 @@ class Frag:
     ``newest`` is the newest stored relation it reads: ties go to older derivations.
     """
 
-    __slots__ = ("args", "cost", "entry", "extra", "how", "newest", "op", "partial", "rel")
+    __slots__ = (
+        "args",
+        "cost",
+        "entry",
+        "extra",
+        "fold",
+        "how",
+        "newest",
+        "op",
+        "partial",
+        "rel",
+    )
 
     def __init__(
         self,
@@ -165,10 +179,15 @@ class Frag:
         self.extra = extra
         self.newest = newest
         self.partial: tuple[Rel, ...] = ()  # a chain: the result of each compose
+        #: The stored relations it chains, as (entry, inverted, stored names) in order:
+        #: one for a stored relation or its inverse, all of a fold's; () otherwise.
+        self.fold: tuple[tuple[int, bool, Rel], ...] = ()
 
 
 def _load(entry: int, rel: Rel) -> Frag:
-    return Frag(rel, 0, "load", entry=entry, newest=entry)
+    frag = Frag(rel, 0, "load", entry=entry, newest=entry)
+    frag.fold = ((entry, False, rel),)
+    return frag
 
 
 def apply(key: tuple[str, str], operands: Sequence[Rel]) -> Rel:
@@ -245,7 +264,11 @@ def _composer(
 def _op(key: tuple[str, str], *args: Frag) -> Frag:
     rel = apply(key, [a.rel for a in args])
     newest = max(a.newest for a in args)
-    return Frag(rel, 1 + sum(a.cost for a in args), "op", key, args, newest=newest)
+    frag = Frag(rel, 1 + sum(a.cost for a in args), "op", key, args, newest=newest)
+    if key[1] == "inverse" and args[0].how == "load":  # a stored relation's inverse
+        entry, _, stored = args[0].fold[0]
+        frag.fold = ((entry, True, stored),)
+    return frag
 
 
 #: The coincidence operations of the table (semantics.md, second edition), by slot.
@@ -277,10 +300,15 @@ def coincide(frag: Frag, slot: str, body: str) -> Frag:
 
 
 def _chain(path: Sequence[Frag]) -> Frag:
-    """``path[0].compose(path[1]).compose(...)``, flat (chains may be long): how "chain"."""
+    """``path[0].compose(path[1]).compose(...)``, flat (chains may be long): how "chain",
+    or how "fold" for a long chain of stored relations (and their inverses)."""
     if len(path) == 1:
         return path[0]
     key = (path[0].rel.kind, "compose")
+    if len(path) >= FOLD:
+        folded = _fold(key, path)
+        if folded is not None:
+            return folded
     kinds, _, result_kind, _ = _compiled(key)
     compose = _composer(key)
     partial = []
@@ -305,6 +333,85 @@ def _chain(path: Sequence[Frag]) -> Frag:
     return chain
 
 
+#: Chains of at least this many stored relations are planned as one "fold" step.
+FOLD = 16
+
+
+def _fold(key: tuple[str, str], path: Sequence[Frag]) -> Frag | None:
+    """The chain as one fold of its stored relations (how "fold", ``args`` the path,
+    ``fold`` its relations), or None if it is not a chain of stored relations of the
+    operation's kind and their inverses.
+
+    Its result names are the left fold's, every constraint of every compose checked
+    (``_folder``): the same as ``_chain``'s last partial result, without the others."""
+    folder = _folder(key)
+    if folder is None:
+        return None
+    kind = key[0]
+    items = tuple(itertools.chain.from_iterable([f.fold for f in path]))
+    if len(items) != len(path) or not all(rel.kind == kind for _, _, rel in items):
+        return None  # a step that is not a stored relation (or its inverse), or a fold
+    names = folder([f.rel.names for f in path])
+    if names is None:
+        raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
+    folded = Frag(
+        Rel(kind, names),
+        len(path) - 1 + sum(map(_SECOND, items)),  # a compose per step, and the inverses
+        "fold",
+        key,
+        tuple(path),
+        newest=max(map(_FIRST, items)),
+    )
+    folded.fold = items
+    return folded
+
+
+_FIRST, _SECOND = operator.itemgetter(0), operator.itemgetter(1)
+
+
+_FOLDERS: dict[
+    tuple[str, str], Callable[[Sequence[tuple[str, ...]]], tuple[str, ...] | None] | None
+] = {}
+
+
+def _folder(
+    key: tuple[str, str],
+) -> Callable[[Sequence[tuple[str, ...]]], tuple[str, ...] | None] | None:
+    """The names of ``names[0].compose(names[1]).compose(...)`` as one compiled loop, or
+    None when a constraint of a compose breaks; None for an operation that does not fold.
+
+    An operation folds when its operands and result are one kind and each result slot
+    is the same slot of an operand: then slot i of the running result is slot i of the
+    first relation (a slot of ``self``) or of the latest one (of ``other``), so each
+    compose's constraints compare the first or the previous relation with the next one
+    (generated from the table's index pairs, no names in it)."""
+    if key in _FOLDERS:
+        return _FOLDERS[key]
+    kinds, constraints, result_kind, result = _compiled(key)
+    found = None
+    if len(kinds) == 2 and kinds[0] == kinds[1] == result_kind and all(
+        i == slot for slot, (_, i) in enumerate(result)
+    ):
+        running = {slot: ("f" if a == 0 else "q") for slot, (a, _) in enumerate(result)}
+
+        def ref(a: int, i: int) -> str:
+            return f"{running[i]}[{i}]" if a == 0 else f"p[{i}]"
+
+        tests = " or ".join(f"{ref(a, i)} != {ref(b, j)}" for (a, i), (b, j) in constraints)
+        items = ", ".join(f"{running[slot]}[{slot}]" for slot in range(len(result)))
+        source = "def fold(names):\n    f = q = names[0]\n"
+        source += "    for p in _islice(names, 1, None):\n"
+        if tests:
+            source += f"        if {tests}:\n            return None\n"
+        source += "        q = p\n"
+        source += f"    return ({items},)\n"
+        namespace: dict[str, Any] = {"_islice": itertools.islice}
+        exec(compile(source, f"<geotypes fold {key[0]}.{key[1]}>", "exec"), namespace)
+        found = namespace["fold"]
+    _FOLDERS[key] = found
+    return found
+
+
 def _zero(rel: Rel, entry: int) -> Frag:
     """A zero relation declared by ``rigid()``: a construction, shown in explain."""
     return Frag(rel, 1, "zero", entry=entry, newest=entry)
@@ -318,8 +425,10 @@ def _zero(rel: Rel, entry: int) -> Frag:
 class Step(NamedTuple):
     """One step: ``how`` is "load" (a stored relation ``entry``), "op" (the table
     operation ``op`` on earlier steps ``args``), "coincide" (``op`` is
-    ``as_point_of`` or ``as_reference_point_of``, of body ``extra[0]``) or "zero"
-    (a zero relation declared by ``rigid()``, entry ``entry``)."""
+    ``as_point_of`` or ``as_reference_point_of``, of body ``extra[0]``), "zero"
+    (a zero relation declared by ``rigid()``, entry ``entry``) or "fold" (a long
+    chain of ``op``, compose, on stored relations: ``fold`` holds each one's entry,
+    whether it is inverted, and its names; ``unfold`` writes it out step by step)."""
 
     how: str
     rel: Rel
@@ -327,6 +436,7 @@ class Step(NamedTuple):
     args: tuple[int, ...] = ()
     entry: int = -1
     extra: tuple[str, ...] = ()
+    fold: tuple[tuple[int, bool, Rel], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -340,7 +450,68 @@ class Plan:
     @property
     def entries(self) -> tuple[int, ...]:
         """The stored relations (and rigid declarations) the plan reads, in step order."""
-        return tuple(s.entry for s in self.steps if s.how in ("load", "zero"))
+        entries: list[int] = []
+        for step in self.steps:
+            if step.how in ("load", "zero"):
+                entries.append(step.entry)
+            elif step.how == "fold":
+                entries += (entry for entry, _, _ in step.fold)
+        return tuple(entries)
+
+
+def _operations(step: Step) -> int:
+    """The number of the table's operations a step applies."""
+    if step.how == "fold":
+        return len(step.fold) - 1 + sum(1 for _, inverted, _ in step.fold if inverted)
+    return 1 if step.how in ("op", "coincide", "zero") else 0
+
+
+def unfold(plan: Plan) -> Plan:
+    """The plan with each fold step written out as the chain it folds: the loads (and
+    inverses) of its relations, then one compose per relation after the first (the
+    steps ``_emit`` gives a chain that does not fold; ``explain`` shows these)."""
+    if all(step.how != "fold" for step in plan.steps):
+        return plan
+    steps: list[Step] = []
+    where: list[int] = []  # the plan's step -> its step here
+    loaded: dict[int, int] = {}
+    same: dict[tuple[object, ...], int] = {}
+
+    def add(step: Step) -> int:
+        if step.how == "load":
+            if step.entry not in loaded:
+                steps.append(step)
+                loaded[step.entry] = len(steps) - 1
+            return loaded[step.entry]
+        key = (step.how, step.op, step.args, step.entry, step.extra)
+        if key not in same:
+            steps.append(step)
+            same[key] = len(steps) - 1
+        return same[key]
+
+    for step in plan.steps:
+        if step.how != "fold":
+            where.append(add(step._replace(args=tuple(where[a] for a in step.args))))
+            continue
+        assert step.op is not None
+        kind = step.op[0]
+        operands: list[tuple[int, Rel]] = []
+        for entry, inverted, rel in step.fold:
+            index = add(Step("load", rel, None, (), entry))
+            if inverted:
+                inverse = (kind, "inverse")
+                rel = apply(inverse, (rel,))
+                index = add(Step("op", rel, inverse, (index,)))
+            operands.append((index, rel))
+        compose = _composer(step.op)
+        previous, rel = operands[0]
+        for index, other in operands[1:]:
+            names = compose(rel.names, other.names)
+            assert names is not None  # checked when planned
+            rel = Rel(kind, names)
+            previous = add(Step("op", rel, step.op, (previous, index)))
+        where.append(previous)
+    return Plan(plan.query, tuple(steps), plan.cost)
 
 
 def _emit(frag: Frag, query: Rel) -> Plan:
@@ -359,6 +530,10 @@ def _emit(frag: Frag, query: Rel) -> Plan:
                 steps.append(Step("load", f.rel, None, (), f.entry))
                 loaded[f.entry] = len(steps) - 1
             done[f] = loaded[f.entry]
+            continue
+        if f.how == "fold":  # one step (``done`` has it once: by identity)
+            steps.append(Step("fold", f.rel, f.op, (), -1, (), f.fold))
+            done[f] = len(steps) - 1
             continue
         if not ready:
             stack.append((f, True))
@@ -385,8 +560,7 @@ def _emit(frag: Frag, query: Rel) -> Plan:
             loaded[f.entry] = len(steps) - 1
     if steps[-1].rel != query:
         raise AssertionError(f"plan: derived {steps[-1].rel}, asked {query}")
-    cost = sum(1 for s in steps if s.how in ("op", "coincide", "zero"))
-    return Plan(query, tuple(steps), cost)
+    return Plan(query, tuple(steps), sum(_operations(s) for s in steps))
 
 
 # --------------------------------------------------------------------------
@@ -411,6 +585,53 @@ class Index:
     #: frame node -> (frame node, derivation of "one w.r.t. the other"): each stored
     #: pose and its inverse, derived once when the pose is added.
     poses: dict[str, list[tuple[str, Frag]]] = field(default_factory=dict)
+    #: Whether the stored poses form a forest (no chain of them closes a cycle): then
+    #: the chain between two frames is the only one (``forest_path``).
+    pose_forest: bool = True
+    #: The frame nodes' union-find (node -> a node of its component; roots map to
+    #: themselves) and each root's component size.
+    _parents: dict[str, str] = field(default_factory=dict)
+    _sizes: dict[str, int] = field(default_factory=dict)
+
+    def component(self, node: str) -> str:
+        """The root of the component of poses ``node`` is in (itself if it has none)."""
+        parents = self._parents
+        parent = parents.get(node, node)
+        while parent != node:
+            grand = parents[parent]
+            parents[node] = grand  # path halving
+            node, parent = grand, parents[grand]
+        return node
+
+    def may_derive(self, rel: Rel) -> bool:
+        """False if the stored relations certainly derive no ``rel`` (a pose whose frames no
+        chain of stored poses joins, where no position or orientation is stored), else True
+        (the planner decides): the cycle check of ``add`` without a planner."""
+        if _family(rel.kind) != "Pose" or self.by_kind.get("Position"):
+            return True
+        if self.by_kind.get("Orientation"):
+            return True
+        _, pose, _, _, _ = _adding(rel.kind)
+        p, f, ref_p, ref_f = pose
+        names = rel.names
+        a = _frame_node(names[p], names[f])
+        b = _frame_node(names[ref_p], names[ref_f])
+        poses = self.poses
+        return a in poses and b in poses and self.component(a) == self.component(b)
+
+    def _join(self, a: str, b: str) -> None:
+        """Record a pose between frame nodes ``a`` and ``b`` in the union-find."""
+        root_a, root_b = self.component(a), self.component(b)
+        if root_a == root_b:
+            self.pose_forest = False
+            return
+        sizes = self._sizes
+        size_a, size_b = sizes.pop(root_a, 1), sizes.pop(root_b, 1)
+        if size_a < size_b:
+            root_a, root_b = root_b, root_a
+        self._parents[root_a] = root_a
+        self._parents[root_b] = root_a
+        sizes[root_a] = size_a + size_b
 
     def add(self, entry: int, rel: Rel) -> None:
         self.entries[entry] = rel
@@ -421,6 +642,7 @@ class Index:
             p, f, ref_p, ref_f = pose
             a = _frame_node(names[p], names[f])
             b = _frame_node(names[ref_p], names[ref_f])
+            self._join(a, b)
             load = _load(entry, rel)
             self.poses.setdefault(a, []).append((b, load))
             self.poses.setdefault(b, []).append((a, _op((rel.kind, "inverse"), load)))
@@ -550,6 +772,31 @@ def cheapest_path(source: str, target: str, edges: Callable[[str], Iterable[Edge
             heapq.heappush(
                 heap, (cost + step_cost, max(newest, edge.newest), counter, other, node, edge)
             )
+    raise _NoPath()
+
+
+def forest_path(edges: Mapping[str, list[Edge]], source: str, target: str) -> list[Frag]:
+    """The chain of edges from ``source`` to ``target`` where the edges form a forest
+    (the only chain, so the cheapest), in order; ``_NoPath`` if there is none. A walk,
+    no priority queue: what ``cheapest_path`` returns on a forest, at a fraction of it."""
+    previous: dict[str, tuple[str, Frag] | None] = {source: None}
+    todo = [source]
+    while todo:
+        node = todo.pop()
+        for other, frag in edges[node]:
+            if other in previous:
+                continue
+            previous[other] = (node, frag)
+            if other == target:
+                path: list[Frag] = []
+                step = previous[other]
+                while step is not None:
+                    node, frag = step
+                    path.append(frag)
+                    step = previous[node]
+                path.reverse()
+                return path
+            todo.append(other)
     raise _NoPath()
 
 
@@ -877,9 +1124,13 @@ class Planner:
         source = _frame_node(rel.slot("point"), rel.slot("orientation_frame"))
         target = _frame_node(rel.slot("ref_point"), rel.slot("ref_orientation_frame"))
         candidates: list[Frag] = []
-        if source in self.index.poses and target in self.index.poses:  # else no chain of poses
-            with contextlib.suppress(_NoPath):
-                candidates.append(self._shortest(source, target, self._pose_edges))
+        index = self.index
+        if source in index.poses and target in index.poses:  # else no chain of poses
+            if not index.pose_forest:
+                with contextlib.suppress(_NoPath):
+                    candidates.append(self._shortest(source, target, self._pose_edges))
+            elif index.component(source) == index.component(target):  # else no chain
+                candidates.append(_chain(forest_path(index.poses, source, target)))
         # From the parts: only cheaper where positions or orientations are stored.
         if self.index.by_kind.get("Position") or self.index.by_kind.get("Orientation"):
             frame, ref_frame = rel.slot("orientation_frame"), rel.slot("ref_orientation_frame")

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+import operator
 import warnings
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -26,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from geotypes import _frame, _hints, _relations, rules
+from geotypes import _frame, _kernels, _relation, _relations, rules
 from geotypes._relation import CoordRelation, Relation
 from geotypes.graph import _frames, _plan, _records
 from geotypes.graph._draw import draw_dot, draw_mermaid, draw_text, render_file
@@ -85,13 +86,28 @@ def _semantic(rel: Rel) -> Rel:
     """The semantics of a relation: its semantic class and names (no coordinate frame)."""
     if rel.kind == RIGID:
         return rel
-    row = rules.RELATIONS[rel.kind]
-    if not row.coordinate:
-        return rel
-    slots = row.slots
-    names = tuple(n for s, n in zip(slots, rel.names, strict=True) if s != "coord_frame")
-    assert row.coordinate_of is not None
-    return Rel(row.coordinate_of, names)
+    found = _SEMANTIC.get(rel.kind)
+    if found is None:
+        row = rules.RELATIONS[rel.kind]
+        if not row.coordinate:
+            found = _SEMANTIC[rel.kind] = (rel.kind, None)
+        else:
+            kept = [i for i, slot in enumerate(row.slots) if slot != "coord_frame"]
+            assert row.coordinate_of is not None
+            getter = operator.itemgetter(*kept) if len(kept) > 1 else _one(kept[0])
+            found = _SEMANTIC[rel.kind] = (row.coordinate_of, getter)
+    kind, names = found
+    return rel if names is None else Rel(kind, names(rel.names))
+
+
+def _one(index: int) -> Callable[[tuple[str, ...]], tuple[str, ...]]:
+    """The getter of the 1-tuple of one name (gravity's body)."""
+    return lambda names: (names[index],)
+
+
+#: Relation class -> its semantic class and the getter of its names without the
+#: coordinate frame (None: a semantic class, itself).
+_SEMANTIC: dict[str, tuple[str, Callable[[tuple[str, ...]], tuple[str, ...]] | None]] = {}
 
 
 def _inverse(rel: Rel) -> Rel | None:
@@ -99,8 +115,22 @@ def _inverse(rel: Rel) -> Rel | None:
     (gravity); names only, so an inverse with arguments (a classical acceleration's) too."""
     if rel.kind == RIGID:
         return Rel(RIGID, (rel.names[1], rel.names[0]))
-    names = _hints.inverse_names(rel.kind, rel.names)
-    return None if names is None else Rel(rel.kind, names)
+    if rel.kind not in _INVERSE:
+        inverse = rules.OPERATIONS.get((rel.kind, "inverse"))
+        getter = None
+        if inverse is not None:
+            slots = rules.RELATIONS[rel.kind].slots
+            order = [slots.index(slot) for _, slot in inverse.result.slots]
+            assert len(order) > 1  # every relation names two ends: the getter gives a tuple
+            getter = operator.itemgetter(*order)
+        _INVERSE[rel.kind] = getter
+    getter = _INVERSE[rel.kind]
+    return None if getter is None else Rel(rel.kind, getter(rel.names))
+
+
+#: Relation class -> the getter of its inverse's names from its names (the table's
+#: ``inverse`` row, as ``_hints.inverse_names``), None if it has no inverse.
+_INVERSE: dict[str, Callable[[tuple[str, ...]], tuple[str, ...]] | None] = {}
 
 
 def _check_name(operation: str, slot: str, name: object) -> str:
@@ -317,21 +347,14 @@ class RelationGraph:
                 )
         if rel.kind != RIGID and _plan._attaches(rel.kind):
             claimed: dict[tuple[str, str], str] = {}
-            for slot, body_slot in (
-                ("point", "body"),
-                ("ref_point", "ref_body"),
-                ("orientation_frame", "body"),
-                ("ref_orientation_frame", "ref_body"),
-            ):
-                name = rel.get(slot)
-                if name is None:
-                    continue
-                body = rel.slot(body_slot)
-                what = "point" if "point" in slot else "orientation frame"
-                table = self._index.points if what == "point" else self._index.frames
+            names = rel.names
+            for i, body_index, point in _plan._adding(rel.kind)[4]:  # its (slot, body slot)s
+                name, body = names[i], names[body_index]
+                what = "point" if point else "orientation frame"
+                table = self._index.points if point else self._index.frames
                 fixed = table.get(name)
-                hint = rules.GRAPH_COINCIDENT_HINT if what == "point" else ""
                 if fixed is not None and fixed[0] != body:
+                    hint = rules.GRAPH_COINCIDENT_HINT if point else ""
                     self._attachment_error(operation, what, name, fixed, body, _show(rel), hint)
                 previous = claimed.setdefault((what, name), body)
                 if previous != body:
@@ -345,6 +368,8 @@ class RelationGraph:
     ) -> tuple[str, dict[str, float], tuple[str, ...]] | None:
         """If the stored relations already derive ``rel``: the message, the residual
         (given - derived, when numbers exist) and the relations of the derivation."""
+        if not self._index.may_derive(rel):  # no chain of stored poses can (union-find)
+            return None
         planner = self._plans()
         residual: dict[str, float] = {}
         if rel.kind == RIGID:
@@ -787,6 +812,62 @@ def _zero(rel: Rel) -> Any:
 LONG_PLAN = 48
 
 
+_FIRST, _SECOND = operator.itemgetter(0), operator.itemgetter(1)
+
+
+def _kernel(key: tuple[str, str]) -> Callable[..., Any] | None:
+    """The kernel function of a table operation on its operands' numbers only, or None."""
+    op = rules.OPERATIONS.get(key)
+    if op is None or op.kernel is None or op.forms or op.number_params or op.name_params:
+        return None
+    kernel: Callable[..., Any] | None = getattr(_kernels, op.kernel, None)
+    return kernel
+
+
+def _folding(step: _plan.Step) -> Callable[[Mapping[int, Any]], Any] | None:
+    """A fold step's run: the kernels of its compose (and inverse) on the stored numbers in
+    one loop, the relations of the chain in order, and only the result built (its names
+    were computed and every constraint checked when it was planned); None if the
+    operation has no kernel to fold with (then the chain runs step by step).
+
+    The same kernels, in the same order, as the chain of ``compose`` calls: a running
+    result R_k = compose(R_k-1, N_k) with N_k a stored relation's numbers or their inverse."""
+    assert step.op is not None
+    kind = step.op[0]
+    compose = _kernel(step.op)
+    inverse = _kernel((kind, "inverse"))
+    if compose is None or (inverse is None and any(map(_SECOND, step.fold))):
+        return None
+    entries = tuple(map(_FIRST, step.fold))
+    inverted = tuple(map(_SECOND, step.fold))
+    cls = _CLASSES[kind]
+    names = step.rel.names
+    accel = _accel_fold(step.op)
+    new, set_names, set_numbers = _relation._new, _relation._set_names, _relation._set_numbers
+
+    def run(s: Mapping[int, Any]) -> Any:
+        numbers = [s[entry]._numbers for entry in entries]
+        value = None if accel is None else accel(numbers, inverted)
+        if value is None:  # the kernels in Python (also any batch)
+            value = inverse(numbers[0]) if inverted[0] else numbers[0]
+            for m, inv in zip(numbers[1:], inverted[1:], strict=True):
+                value = compose(value, inverse(m) if inv else m)
+        result = new(cls)
+        set_names(result, names)
+        set_numbers(result, value)
+        return result
+
+    return run
+
+
+def _accel_fold(key: tuple[str, str]) -> Callable[..., Any] | None:
+    """The compiled fold of 4x4 poses (``_accel.fold_poses``), None without one."""
+    if key[1] != "compose" or _plan._family(key[0]) != "Pose":
+        return None
+    accel = _relation._accel
+    return getattr(accel, "fold_poses", None) if accel is not None else None
+
+
 def _interpret(plan: Plan) -> Callable[[dict[int, Any]], Any]:
     """A long plan as a loop over its steps (same calls as ``_compile``'s function).
 
@@ -800,12 +881,17 @@ def _interpret(plan: Plan) -> Callable[[dict[int, Any]], Any]:
     loads: list[tuple[int, int]] = []  # (step, entry)
     program: list[tuple[int, Any, str, tuple[int, ...], tuple[Any, ...], tuple[int, ...]]] = []
     classmethods: dict[tuple[str, str], bool] = {}
+    folds: dict[int, Any] = {}
     for index, step in enumerate(steps):
         args = step.args
         free = tuple({a: None for a in args if last_use[a] == index})
         how = step.how
         if how == "load":
             loads.append((index, step.entry))
+            continue
+        if how == "fold":
+            program.append((index, None, "", (), (), free))
+            folds[index] = _folding(step)
             continue
         if how == "zero":
             program.append((index, _zero(step.rel), "", (), (), free))
@@ -828,6 +914,8 @@ def _interpret(plan: Plan) -> Callable[[dict[int, Any]], Any]:
         for index, thing, name, args, extra, free in program:
             if index in zeros:
                 value = thing
+            elif index in folds:
+                value = folds[index](s)
             elif thing is not None:
                 value = getattr(thing, name)(*[values[a] for a in args])
             else:
@@ -842,6 +930,13 @@ def _interpret(plan: Plan) -> Callable[[dict[int, Any]], Any]:
 
 def _compile(plan: Plan) -> Callable[[dict[int, Any]], Any]:
     """The plan as one Python function of the stored relations (by entry number)."""
+    folds = {i: _folding(step) for i, step in enumerate(plan.steps) if step.how == "fold"}
+    if None in folds.values():
+        plan, folds = _plan.unfold(plan), {}  # a fold without kernels: step by step
+    if len(plan.steps) == 1 and folds:  # a long chain of poses, ...: the fold is the plan
+        folding = folds[0]
+        assert folding is not None
+        return folding
     if len(plan.steps) > LONG_PLAN:
         return _interpret(plan)
     namespace: dict[str, Any] = {"_coincide": _coincide}
@@ -858,6 +953,9 @@ def _compile(plan: Plan) -> Callable[[dict[int, Any]], Any]:
         elif step.how == "zero":
             namespace[f"_z{index}"] = _zero(step.rel)
             lines.append(f"    {target} = _z{index}")
+        elif step.how == "fold":
+            namespace[f"_f{index}"] = folds[index]
+            lines.append(f"    {target} = _f{index}(s)")
         elif step.how == "coincide":
             assert step.op is not None
             namespace[f"_b{index}"] = step.extra[0]
