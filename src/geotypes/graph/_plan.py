@@ -192,14 +192,44 @@ def _load(entry: int, rel: Rel) -> Frag:
 
 def apply(key: tuple[str, str], operands: Sequence[Rel]) -> Rel:
     """The result names of the table operation ``key`` on ``operands``, checked."""
+    found = _APPLIERS.get(key)
+    if found is None:
+        found = _APPLIERS[key] = _applier(key)
+    return found(operands)
+
+
+_APPLIERS: dict[tuple[str, str], Callable[[Sequence[Rel]], Rel]] = {}
+
+
+def _applier(key: tuple[str, str]) -> Callable[[Sequence[Rel]], Rel]:
+    """``apply`` of one operation as a compiled function: the operands' kinds, then the
+    table's constraints and result slots as index pairs (generated, no names in it);
+    a mismatch is a planner bug (AssertionError)."""
     kinds, constraints, result_kind, result = _compiled(key)
-    for rel, kind in zip(operands, kinds, strict=True):
-        if rel.kind != kind:
-            raise AssertionError(f"plan: {key} given a {rel.kind}, not a {kind}")
-    for (a, i), (b, j) in constraints:
-        if operands[a].names[i] != operands[b].names[j]:
-            raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
-    return Rel(result_kind, tuple(operands[a].names[i] for a, i in result))
+    count = len(kinds)
+    unpack = ", ".join(f"(k{a}, n{a})" for a in range(count)) + ","
+    wrong = " or ".join(f"k{a} != {kinds[a]!r}" for a in range(count))
+    tests = " or ".join(f"n{a}[{i}] != n{b}[{j}]" for (a, i), (b, j) in constraints)
+    items = "".join(f"n{a}[{i}], " for a, i in result)
+    source = "def apply(operands):\n"
+    source += "    if len(operands) != _COUNT:\n        raise ValueError(_ARITY)\n"
+    source += f"    {unpack} = operands\n"
+    source += f"    if {wrong}:\n"
+    source += "        raise AssertionError(f'plan: {_KEY} given {[o.kind for o in operands]}')\n"
+    if tests:
+        source += f"    if {tests}:\n        raise AssertionError(_BROKEN)  # a planner bug\n"
+    source += f"    return _new(_Rel, ({result_kind!r}, ({items})))\n"
+    namespace: dict[str, Any] = {
+        "_COUNT": count,
+        "_ARITY": f"plan: {key} takes {count} operands",
+        "_KEY": key,
+        "_BROKEN": f"plan: {key} breaks a constraint",
+        "_new": tuple.__new__,
+        "_Rel": Rel,
+    }
+    exec(compile(source, f"<geotypes apply {key[0]}.{key[1]}>", "exec"), namespace)
+    function: Callable[[Sequence[Rel]], Rel] = namespace["apply"]
+    return function
 
 
 _Compiled = tuple[
@@ -262,9 +292,13 @@ def _composer(
 
 
 def _op(key: tuple[str, str], *args: Frag) -> Frag:
-    rel = apply(key, [a.rel for a in args])
-    newest = max(a.newest for a in args)
-    frag = Frag(rel, 1 + sum(a.cost for a in args), "op", key, args, newest=newest)
+    if len(args) == 1:  # the most frequent (an inverse, a part), without generators
+        (arg,) = args
+        frag = Frag(apply(key, (arg.rel,)), 1 + arg.cost, "op", key, args, newest=arg.newest)
+    else:
+        rel = apply(key, [a.rel for a in args])
+        newest = max(a.newest for a in args)
+        frag = Frag(rel, 1 + sum(a.cost for a in args), "op", key, args, newest=newest)
     if key[1] == "inverse" and args[0].how == "load":  # a stored relation's inverse
         entry, _, stored = args[0].fold[0]
         frag.fold = ((entry, True, stored),)
@@ -635,24 +669,27 @@ class Index:
 
     def add(self, entry: int, rel: Rel) -> None:
         self.entries[entry] = rel
-        family, pose, domains, known, fixes = _adding(rel.kind)
+        kind, names = rel
+        family, pose, domains, known, fixes = _adding(kind)
         self.by_kind.setdefault(family, []).append(entry)
-        names = rel.names
         if pose:
             p, f, ref_p, ref_f = pose
             a = _frame_node(names[p], names[f])
             b = _frame_node(names[ref_p], names[ref_f])
             self._join(a, b)
             load = _load(entry, rel)
-            self.poses.setdefault(a, []).append((b, load))
-            self.poses.setdefault(b, []).append((a, _op((rel.kind, "inverse"), load)))
+            poses = self.poses
+            poses.setdefault(a, []).append((b, load))
+            poses.setdefault(b, []).append((a, _op((kind, "inverse"), load)))
         for domain, i, j in domains:
-            ends = names if rel.kind == RIGID else (names[i], names[j])
             table = self.incidence.setdefault(domain, {})
-            for node in dict.fromkeys(ends):
-                table.setdefault(node, []).append(entry)
+            first, second = (names[0], names[1]) if kind == RIGID else (names[i], names[j])
+            table.setdefault(first, []).append(entry)
+            if second != first:
+                table.setdefault(second, []).append(entry)
+        sets = self.known
         for namespace, i in known:
-            self.known[namespace].add(names[i])
+            sets[namespace].add(names[i])
         for i, j, point in fixes:
             (self.points if point else self.frames).setdefault(names[i], (names[j], entry))
 

@@ -345,10 +345,20 @@ class RelationGraph:
                     operation=operation,
                     relations=(stored,),
                 )
-        if rel.kind != RIGID and _plan._attaches(rel.kind):
+        fixes = () if rel.kind == RIGID else _plan._adding(rel.kind)[4]  # (slot, body slot)s
+        names = rel.names
+        if len({(point, names[i]) for i, _, point in fixes}) == len(fixes):
+            # no name in two slots of one namespace: each one is checked against the index
+            points, frames = self._index.points, self._index.frames
+            for i, body_index, point in fixes:
+                fixed = (points if point else frames).get(names[i])
+                if fixed is not None and fixed[0] != names[body_index]:
+                    break
+            else:
+                fixes = ()
+        if fixes:  # the checks in slot order, also of a name in two slots (the first error)
             claimed: dict[tuple[str, str], str] = {}
-            names = rel.names
-            for i, body_index, point in _plan._adding(rel.kind)[4]:  # its (slot, body slot)s
+            for i, body_index, point in fixes:
                 name, body = names[i], names[body_index]
                 what = "point" if point else "orientation frame"
                 table = self._index.points if point else self._index.frames
