@@ -125,7 +125,7 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
         and value.dtype == np.float64
         and shape in _ROTATION_SLOTS
     ):  # one rotation or pose as float64: the checks on Python floats (a fraction of numpy's)
-        copy = value.copy()
+        copy: NDArray[np.float64] = value.copy()
         if _exact_proper(copy.ravel().tolist(), _ROTATION_SLOTS[shape], _TOLERANCE.get()):
             copy.flags.writeable = False
             return copy

@@ -191,3 +191,27 @@ def test_joining_two_trees_of_poses_is_not_a_cycle() -> None:
     graph.add(_pose(100, 4, transform(rng)))  # joins the two chains
     assert graph._index.pose_forest
     assert graph.derivable("pose", "k104", "k104", "B104", "k0", "k0", "B0")
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_the_walk_of_the_forest_is_the_search_s_path(seed: int) -> None:
+    """Trees of poses joined in a random order, each pose either way round: the walk up
+    the rooted forest gives the search's chain between any two frames."""
+    rng = np.random.default_rng(seed)
+    size = 30
+    parents = [int(rng.integers(0, k)) for k in range(1, size)]
+    graph = RelationGraph(strict=True)
+    for k in rng.permutation(size - 1):
+        child, parent = int(k) + 1, parents[int(k)]
+        relation = _pose(child, parent, transform(rng))
+        graph.add(relation.inverse() if rng.random() < 0.5 else relation)
+    index = graph._index
+    assert index.pose_forest
+    nodes = [_plan._frame_node(f"k{k}", f"k{k}") for k in range(size)]
+    for a in nodes:
+        for b in nodes:
+            if a == b:
+                continue
+            walked = index.tree_path(a, b)
+            searched = _plan.cheapest_path(a, b, lambda node: index.poses.get(node, []))
+            assert [f.fold for f in walked] == [f.fold for f in searched]

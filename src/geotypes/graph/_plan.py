@@ -382,10 +382,10 @@ def _fold(key: tuple[str, str], path: Sequence[Frag]) -> Frag | None:
     if folder is None:
         return None
     kind = key[0]
-    items = tuple(itertools.chain.from_iterable([f.fold for f in path]))
-    if len(items) != len(path) or not all(rel.kind == kind for _, _, rel in items):
+    items = tuple(itertools.chain.from_iterable(map(_FOLDED, path)))
+    if len(items) != len(path) or set(map(_FIRST, map(_THIRD, items))) != {kind}:
         return None  # a step that is not a stored relation (or its inverse), or a fold
-    names = folder([f.rel.names for f in path])
+    names = folder(list(map(_NAMES, path)))
     if names is None:
         raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
     folded = Frag(
@@ -400,7 +400,8 @@ def _fold(key: tuple[str, str], path: Sequence[Frag]) -> Frag | None:
     return folded
 
 
-_FIRST, _SECOND = operator.itemgetter(0), operator.itemgetter(1)
+_FIRST, _SECOND, _THIRD = operator.itemgetter(0), operator.itemgetter(1), operator.itemgetter(2)
+_FOLDED, _NAMES = operator.attrgetter("fold"), operator.attrgetter("rel.names")
 
 
 _FOLDERS: dict[
@@ -620,12 +621,15 @@ class Index:
     #: pose and its inverse, derived once when the pose is added.
     poses: dict[str, list[tuple[str, Frag]]] = field(default_factory=dict)
     #: Whether the stored poses form a forest (no chain of them closes a cycle): then
-    #: the chain between two frames is the only one (``forest_path``).
+    #: the chain between two frames is the only one (``tree_path``).
     pose_forest: bool = True
     #: The frame nodes' union-find (node -> a node of its component; roots map to
     #: themselves) and each root's component size.
     _parents: dict[str, str] = field(default_factory=dict)
     _sizes: dict[str, int] = field(default_factory=dict)
+    #: The forest of poses, rooted: node -> (its parent, the derivation of "node w.r.t.
+    #: parent", of "parent w.r.t. node"); a root has none. Kept while ``pose_forest``.
+    _up: dict[str, tuple[str, Frag, Frag]] = field(default_factory=dict)
 
     def component(self, node: str) -> str:
         """The root of the component of poses ``node`` is in (itself if it has none)."""
@@ -653,19 +657,66 @@ class Index:
         poses = self.poses
         return a in poses and b in poses and self.component(a) == self.component(b)
 
-    def _join(self, a: str, b: str) -> None:
-        """Record a pose between frame nodes ``a`` and ``b`` in the union-find."""
+    def _join(self, a: str, b: str, forward: Frag, backward: Frag) -> None:
+        """Record a pose between frame nodes ``a`` and ``b`` (``forward``: a w.r.t. b,
+        ``backward``: b w.r.t. a) in the union-find and the rooted forest: the smaller
+        tree is rooted again at its end and hung under the other end."""
         root_a, root_b = self.component(a), self.component(b)
         if root_a == root_b:
             self.pose_forest = False
+            self._up = {}  # the search decides from now on
             return
         sizes = self._sizes
         size_a, size_b = sizes.pop(root_a, 1), sizes.pop(root_b, 1)
+        if self.pose_forest:
+            if size_a <= size_b:
+                self._root_at(a)
+                self._up[a] = (b, forward, backward)
+            else:
+                self._root_at(b)
+                self._up[b] = (a, backward, forward)
         if size_a < size_b:
             root_a, root_b = root_b, root_a
         self._parents[root_a] = root_a
         self._parents[root_b] = root_a
         sizes[root_a] = size_a + size_b
+
+    def _root_at(self, node: str) -> None:
+        """Make ``node`` the root of its tree of poses (reverse the way to the root)."""
+        up = self._up
+        entry = up.pop(node, None)
+        while entry is not None:
+            parent, node_to_parent, parent_to_node = entry
+            following = up.pop(parent, None)
+            up[parent] = (node, parent_to_node, node_to_parent)
+            node, entry = parent, following
+
+    def tree_path(self, source: str, target: str) -> list[Frag]:
+        """The chain of poses from ``source`` to ``target`` while the poses form a forest
+        and both are in one tree (the only chain, so the cheapest: what ``cheapest_path``
+        returns), in order: up from each end to where the two ways meet."""
+        up = self._up
+        position: dict[str, int] = {}
+        ups: list[Frag] = []
+        node = source
+        while True:
+            position[node] = len(ups)
+            entry = up.get(node)
+            if entry is None:
+                break
+            node = entry[0]
+            ups.append(entry[1])
+        downs: list[Frag] = []
+        node = target
+        while node not in position:
+            entry = up.get(node)
+            if entry is None:
+                raise _NoPath()  # another tree (``component`` says so first)
+            node = entry[0]
+            downs.append(entry[2])
+        del ups[position[node] :]
+        downs.reverse()
+        return ups + downs
 
     def add(self, entry: int, rel: Rel) -> None:
         self.entries[entry] = rel
@@ -676,11 +727,12 @@ class Index:
             p, f, ref_p, ref_f = pose
             a = _frame_node(names[p], names[f])
             b = _frame_node(names[ref_p], names[ref_f])
-            self._join(a, b)
             load = _load(entry, rel)
+            inverse = _op((kind, "inverse"), load)
+            self._join(a, b, load, inverse)
             poses = self.poses
             poses.setdefault(a, []).append((b, load))
-            poses.setdefault(b, []).append((a, _op((kind, "inverse"), load)))
+            poses.setdefault(b, []).append((a, inverse))
         for domain, i, j in domains:
             table = self.incidence.setdefault(domain, {})
             first, second = (names[0], names[1]) if kind == RIGID else (names[i], names[j])
@@ -809,31 +861,6 @@ def cheapest_path(source: str, target: str, edges: Callable[[str], Iterable[Edge
             heapq.heappush(
                 heap, (cost + step_cost, max(newest, edge.newest), counter, other, node, edge)
             )
-    raise _NoPath()
-
-
-def forest_path(edges: Mapping[str, list[Edge]], source: str, target: str) -> list[Frag]:
-    """The chain of edges from ``source`` to ``target`` where the edges form a forest
-    (the only chain, so the cheapest), in order; ``_NoPath`` if there is none. A walk,
-    no priority queue: what ``cheapest_path`` returns on a forest, at a fraction of it."""
-    previous: dict[str, tuple[str, Frag] | None] = {source: None}
-    todo = [source]
-    while todo:
-        node = todo.pop()
-        for other, frag in edges[node]:
-            if other in previous:
-                continue
-            previous[other] = (node, frag)
-            if other == target:
-                path: list[Frag] = []
-                step = previous[other]
-                while step is not None:
-                    node, frag = step
-                    path.append(frag)
-                    step = previous[node]
-                path.reverse()
-                return path
-            todo.append(other)
     raise _NoPath()
 
 
@@ -1167,7 +1194,7 @@ class Planner:
                 with contextlib.suppress(_NoPath):
                     candidates.append(self._shortest(source, target, self._pose_edges))
             elif index.component(source) == index.component(target):  # else no chain
-                candidates.append(_chain(forest_path(index.poses, source, target)))
+                candidates.append(_chain(index.tree_path(source, target)))
         # From the parts: only cheaper where positions or orientations are stored.
         if self.index.by_kind.get("Position") or self.index.by_kind.get("Orientation"):
             frame, ref_frame = rel.slot("orientation_frame"), rel.slot("ref_orientation_frame")
@@ -1467,21 +1494,35 @@ def _plural(namespace: str) -> str:
 
 def _is_self(rel: Rel) -> bool:
     """A relation of a primitive w.r.t. itself (positions: the same point, ...)."""
-    family = _family(rel.kind)
-    if rel.kind == RIGID:
-        return rel.names[0] == rel.names[1]
-    if family == "Position":
-        return rel.slot("point") == rel.slot("ref_point")
-    if family == "Orientation":
-        return rel.slot("orientation_frame") == rel.slot("ref_orientation_frame")
-    if family == "Pose":
-        return (rel.slot("point"), rel.slot("orientation_frame")) == (
-            rel.slot("ref_point"),
-            rel.slot("ref_orientation_frame"),
-        )
-    if rel.get("body") is None:  # gravity: of one body
+    kind, names = rel
+    sides = _SELF.get(kind)
+    if sides is None:
+        sides = _SELF[kind] = _self_sides(kind)
+    if not sides:  # gravity: of one body
         return False
-    return rel.slot("body") == rel.slot("ref_body")
+    one, other = sides
+    return bool(one(names) == other(names))
+
+
+def _self_sides(kind: str) -> tuple[Callable[[tuple[str, ...]], Any], ...]:
+    """The getters of the two sides ``_is_self`` compares, for a kind; () if it has one
+    side (gravity): a position's points, an orientation's frames, a pose's points and
+    frames, a rigid declaration's names, else the bodies."""
+    family = _family(kind)
+    if kind == RIGID:
+        return operator.itemgetter(0), operator.itemgetter(1)
+    index = _SLOT_INDEX[kind]
+    pairs = {
+        "Position": (("point",), ("ref_point",)),
+        "Orientation": (("orientation_frame",), ("ref_orientation_frame",)),
+        "Pose": (("point", "orientation_frame"), ("ref_point", "ref_orientation_frame")),
+    }.get(family, (("body",), ("ref_body",)))
+    if any(slot not in index for side in pairs for slot in side):
+        return ()
+    return tuple(operator.itemgetter(*(index[slot] for slot in side)) for side in pairs)
+
+
+_SELF: dict[str, tuple[Callable[[tuple[str, ...]], Any], ...]] = {}
 
 
 is_self = _is_self

@@ -117,15 +117,15 @@ def _inverse(rel: Rel) -> Rel | None:
         return Rel(RIGID, (rel.names[1], rel.names[0]))
     if rel.kind not in _INVERSE:
         inverse = rules.OPERATIONS.get((rel.kind, "inverse"))
-        getter = None
+        getter: Callable[[tuple[str, ...]], tuple[str, ...]] | None = None
         if inverse is not None:
             slots = rules.RELATIONS[rel.kind].slots
             order = [slots.index(slot) for _, slot in inverse.result.slots]
             assert len(order) > 1  # every relation names two ends: the getter gives a tuple
             getter = operator.itemgetter(*order)
         _INVERSE[rel.kind] = getter
-    getter = _INVERSE[rel.kind]
-    return None if getter is None else Rel(rel.kind, getter(rel.names))
+    found = _INVERSE[rel.kind]
+    return None if found is None else Rel(rel.kind, found(rel.names))
 
 
 #: Relation class -> the getter of its inverse's names from its names (the table's
@@ -175,7 +175,8 @@ class RelationGraph:
             self._planner = Planner(self._index)
         return self._planner
 
-    def _commit(self, entry: Entry) -> int:
+    def _commit(self, entry: Entry, semantic: Rel | None = None) -> int:
+        """Store ``entry``; ``semantic``: its relation's ``_semantic``, if computed."""
         number = self._counter
         self._counter += 1
         self._entries[number] = entry
@@ -184,7 +185,7 @@ class RelationGraph:
         else:
             assert entry.rel is not None
             self._index.add(number, entry.rel)
-            self._keys[_semantic(entry.rel)] = number
+            self._keys[semantic or _semantic(entry.rel)] = number
             if entry.relation is not None:
                 self._objects[number] = entry.relation
         self._changed()
@@ -302,13 +303,14 @@ class RelationGraph:
                 ),
                 operation=operation,
             )
-        cycle = self._check_new(operation, rel, relation)
+        semantic = _semantic(rel)
+        cycle = self._check_new(operation, rel, relation, semantic)
         if self._index.coordinate is None:
             self._index.coordinate = coordinate
             self._changed()
         entry = Entry("relation", rel, relation, bool(static), source)
         entry.cycle = cycle
-        self._commit(entry)
+        self._commit(entry, semantic)
 
     @writes
     def rigid(self, body: str, ref_body: str) -> None:
@@ -321,7 +323,9 @@ class RelationGraph:
         entry.cycle = self._check_new(operation, rel, None)
         self._commit(entry)
 
-    def _check_new(self, operation: str, rel: Rel, relation: Relation | None) -> bool:
+    def _check_new(
+        self, operation: str, rel: Rel, relation: Relation | None, semantic: Rel | None = None
+    ) -> bool:
         """Every refusal of a new relation, before anything changes; True if it closes
         a cycle (warned)."""
         if _plan.is_self(rel):
@@ -330,7 +334,7 @@ class RelationGraph:
                 operation=operation,
                 query=(rel.kind, *rel.names),
             )
-        semantic = _semantic(rel)
+        semantic = semantic or _semantic(rel)
         for key, how in ((semantic, ""), (_inverse(semantic), " as its inverse")):
             if key is not None and key in self._keys:
                 stored = self._cite(self._keys[key])
@@ -848,6 +852,7 @@ def _folding(step: _plan.Step) -> Callable[[Mapping[int, Any]], Any] | None:
     inverse = _kernel((kind, "inverse"))
     if compose is None or (inverse is None and any(map(_SECOND, step.fold))):
         return None
+    invert: Callable[..., Any] = inverse or compose  # (never called without an inverse)
     entries = tuple(map(_FIRST, step.fold))
     inverted = tuple(map(_SECOND, step.fold))
     cls = _CLASSES[kind]
@@ -859,9 +864,9 @@ def _folding(step: _plan.Step) -> Callable[[Mapping[int, Any]], Any] | None:
         numbers = [s[entry]._numbers for entry in entries]
         value = None if accel is None else accel(numbers, inverted)
         if value is None:  # the kernels in Python (also any batch)
-            value = inverse(numbers[0]) if inverted[0] else numbers[0]
+            value = invert(numbers[0]) if inverted[0] else numbers[0]
             for m, inv in zip(numbers[1:], inverted[1:], strict=True):
-                value = compose(value, inverse(m) if inv else m)
+                value = compose(value, invert(m) if inv else m)
         result = new(cls)
         set_names(result, names)
         set_numbers(result, value)
