@@ -123,10 +123,10 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
         type(value) is np.ndarray
         and value.shape == shape
         and value.dtype == np.float64
-        and shape in _ROTATION_SLOTS
+        and shape in _SQUARE
     ):  # one rotation or pose as float64: the checks on Python floats (a fraction of numpy's)
         copy: NDArray[np.float64] = value.copy()
-        if _exact_proper(copy.ravel().tolist(), _ROTATION_SLOTS[shape], _TOLERANCE.get()):
+        if _exact_proper(copy.ravel().tolist(), _TOLERANCE.get()):
             copy.flags.writeable = False
             return copy
     array = check_array(relation.name, "the numbers", shape, value, batch=True)
@@ -139,18 +139,12 @@ def check_numbers(relation: rules.Relation, value: object) -> NDArray[np.float64
     return array
 
 
-#: The shapes with a rotation block, and where its nine entries and the bottom row (a
-#: pose's, [0, 0, 0, 1]) are in the flattened matrix.
-_ROTATION_SLOTS: Final = {
-    (3, 3): ((0, 1, 2, 3, 4, 5, 6, 7, 8), ()),
-    (4, 4): ((0, 1, 2, 4, 5, 6, 8, 9, 10), (12, 13, 14, 15)),
-}
+#: The shapes of one rotation (3x3) or pose (4x4): ``_exact_proper`` checks them first.
+_SQUARE: Final = ((3, 3), (4, 4))
 
 
-def _exact_proper(
-    flat: list[float], slots: tuple[tuple[int, ...], tuple[int, ...]], tolerance: float
-) -> bool:
-    """Whether one rotation or pose (its entries, row-major) passes every check with
+def _exact_proper(flat: list[float], tolerance: float) -> bool:
+    """Whether one rotation or pose (its 9 or 16 entries, row-major) passes every check with
     nothing to change: finite, a bottom row of exactly [0, 0, 0, 1], max|RᵀR - I| at
     most half of ``EXACT_ROTATION`` (so not projected), |det R - 1| within the tolerance.
 
@@ -159,10 +153,12 @@ def _exact_proper(
     a matrix that needs none of it."""
     if not math.isfinite(sum(flat)):  # a nan or an inf (or a sum that overflows)
         return False
-    rotation, bottom = slots
-    if bottom and [flat[k] for k in bottom] != [0.0, 0.0, 0.0, 1.0]:
-        return False
-    a, b, c, d, e, f, g, h, i = (flat[k] for k in rotation)
+    if len(flat) == 16:
+        a, b, c, _, d, e, f, _, g, h, i, _, z0, z1, z2, one = flat
+        if z0 != 0.0 or z1 != 0.0 or z2 != 0.0 or one != 1.0:
+            return False
+    else:
+        a, b, c, d, e, f, g, h, i = flat
     deviation = max(
         abs(a * a + d * d + g * g - 1.0),
         abs(b * b + e * e + h * h - 1.0),

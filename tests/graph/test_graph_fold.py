@@ -215,3 +215,25 @@ def test_the_walk_of_the_forest_is_the_search_s_path(seed: int) -> None:
             walked = index.tree_path(a, b)
             searched = _plan.cheapest_path(a, b, lambda node: index.poses.get(node, []))
             assert [f.fold for f in walked] == [f.fold for f in searched]
+
+
+@pytest.mark.parametrize("long_plan", [48, 0])  # compiled, then interpreted
+def test_a_fold_inside_a_plan_feeds_its_later_steps(long_plan: int, monkeypatch) -> None:
+    """A position stored in [a_N] asked in [a0]: its change of coordinate frame takes the
+    orientation of [a_N] w.r.t. [a0], a fold of N orientations."""
+    monkeypatch.setattr(_store, "LONG_PLAN", long_plan)
+    rng = np.random.default_rng(14)
+    graph = RelationGraph()
+    for k in range(1, N + 1):
+        graph.add(
+            OrientationCoord(f"a{k}", "C", f"a{k - 1}", "C", f"a{k - 1}", rotation(rng))
+        )
+    graph.add(PositionCoord("e", "C", "f", "C", f"a{N}", rng.normal(size=3)))
+    names = ("e", "C", "f", "C", "a0")
+    plan = graph.plan("position", *names)
+    assert [step.how for step in plan.steps] == ["load", "fold", "op"]
+    got = graph.position(*names)
+    by_steps = _store._compile(_plan.unfold(plan))(graph._objects)
+    assert got.names == by_steps.names
+    np.testing.assert_allclose(np.asarray(got), np.asarray(by_steps), rtol=0, atol=1e-12)
+    assert graph.explain("position", *names).count("# stored") == N + 1

@@ -695,6 +695,8 @@ class Index:
         """The chain of poses from ``source`` to ``target`` while the poses form a forest
         and both are in one tree (the only chain, so the cheapest: what ``cheapest_path``
         returns), in order: up from each end to where the two ways meet."""
+        if source == target:
+            raise _NoPath()  # no chain of poses from a frame to itself in a forest
         up = self._up
         position: dict[str, int] = {}
         ups: list[Frag] = []
