@@ -5,6 +5,7 @@ from collections.abc import Callable
 KERNELS: tuple[str, ...]
 
 def set_memo(enabled: bool, /) -> bool: ...
+def fold_poses(numbers: list[object], inverted: tuple[bool, ...], /) -> object: ...
 def series_at(
     stamps: object,
     numbers: object,

@@ -20,6 +20,8 @@ from __future__ import annotations
 import contextlib
 import difflib
 import heapq
+import itertools
+import operator
 import re
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -45,6 +47,7 @@ __all__ = [
     "Step",
     "describe",
     "query_kind",
+    "unfold",
 ]
 
 #: Query name -> the semantic relation it returns (the Coord twin for numbers).
@@ -143,7 +146,18 @@ class Frag:
     ``newest`` is the newest stored relation it reads: ties go to older derivations.
     """
 
-    __slots__ = ("args", "cost", "entry", "extra", "how", "newest", "op", "partial", "rel")
+    __slots__ = (
+        "args",
+        "cost",
+        "entry",
+        "extra",
+        "fold",
+        "how",
+        "newest",
+        "op",
+        "partial",
+        "rel",
+    )
 
     def __init__(
         self,
@@ -165,22 +179,57 @@ class Frag:
         self.extra = extra
         self.newest = newest
         self.partial: tuple[Rel, ...] = ()  # a chain: the result of each compose
+        #: The stored relations it chains, as (entry, inverted, stored names) in order:
+        #: one for a stored relation or its inverse, all of a fold's; () otherwise.
+        self.fold: tuple[tuple[int, bool, Rel], ...] = ()
 
 
 def _load(entry: int, rel: Rel) -> Frag:
-    return Frag(rel, 0, "load", entry=entry, newest=entry)
+    frag = Frag(rel, 0, "load", entry=entry, newest=entry)
+    frag.fold = ((entry, False, rel),)
+    return frag
 
 
 def apply(key: tuple[str, str], operands: Sequence[Rel]) -> Rel:
     """The result names of the table operation ``key`` on ``operands``, checked."""
+    found = _APPLIERS.get(key)
+    if found is None:
+        found = _APPLIERS[key] = _applier(key)
+    return found(operands)
+
+
+_APPLIERS: dict[tuple[str, str], Callable[[Sequence[Rel]], Rel]] = {}
+
+
+def _applier(key: tuple[str, str]) -> Callable[[Sequence[Rel]], Rel]:
+    """``apply`` of one operation as a compiled function: the operands' kinds, then the
+    table's constraints and result slots as index pairs (generated, no names in it);
+    a mismatch is a planner bug (AssertionError)."""
     kinds, constraints, result_kind, result = _compiled(key)
-    for rel, kind in zip(operands, kinds, strict=True):
-        if rel.kind != kind:
-            raise AssertionError(f"plan: {key} given a {rel.kind}, not a {kind}")
-    for (a, i), (b, j) in constraints:
-        if operands[a].names[i] != operands[b].names[j]:
-            raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
-    return Rel(result_kind, tuple(operands[a].names[i] for a, i in result))
+    count = len(kinds)
+    unpack = ", ".join(f"(k{a}, n{a})" for a in range(count)) + ","
+    wrong = " or ".join(f"k{a} != {kinds[a]!r}" for a in range(count))
+    tests = " or ".join(f"n{a}[{i}] != n{b}[{j}]" for (a, i), (b, j) in constraints)
+    items = "".join(f"n{a}[{i}], " for a, i in result)
+    source = "def apply(operands):\n"
+    source += "    if len(operands) != _COUNT:\n        raise ValueError(_ARITY)\n"
+    source += f"    {unpack} = operands\n"
+    source += f"    if {wrong}:\n"
+    source += "        raise AssertionError(f'plan: {_KEY} given {[o.kind for o in operands]}')\n"
+    if tests:
+        source += f"    if {tests}:\n        raise AssertionError(_BROKEN)  # a planner bug\n"
+    source += f"    return _new(_Rel, ({result_kind!r}, ({items})))\n"
+    namespace: dict[str, Any] = {
+        "_COUNT": count,
+        "_ARITY": f"plan: {key} takes {count} operands",
+        "_KEY": key,
+        "_BROKEN": f"plan: {key} breaks a constraint",
+        "_new": tuple.__new__,
+        "_Rel": Rel,
+    }
+    exec(compile(source, f"<geotypes apply {key[0]}.{key[1]}>", "exec"), namespace)
+    function: Callable[[Sequence[Rel]], Rel] = namespace["apply"]
+    return function
 
 
 _Compiled = tuple[
@@ -243,9 +292,17 @@ def _composer(
 
 
 def _op(key: tuple[str, str], *args: Frag) -> Frag:
-    rel = apply(key, [a.rel for a in args])
-    newest = max(a.newest for a in args)
-    return Frag(rel, 1 + sum(a.cost for a in args), "op", key, args, newest=newest)
+    if len(args) == 1:  # the most frequent (an inverse, a part), without generators
+        (arg,) = args
+        frag = Frag(apply(key, (arg.rel,)), 1 + arg.cost, "op", key, args, newest=arg.newest)
+    else:
+        rel = apply(key, [a.rel for a in args])
+        newest = max(a.newest for a in args)
+        frag = Frag(rel, 1 + sum(a.cost for a in args), "op", key, args, newest=newest)
+    if key[1] == "inverse" and args[0].how == "load":  # a stored relation's inverse
+        entry, _, stored = args[0].fold[0]
+        frag.fold = ((entry, True, stored),)
+    return frag
 
 
 #: The coincidence operations of the table (semantics.md, second edition), by slot.
@@ -277,10 +334,15 @@ def coincide(frag: Frag, slot: str, body: str) -> Frag:
 
 
 def _chain(path: Sequence[Frag]) -> Frag:
-    """``path[0].compose(path[1]).compose(...)``, flat (chains may be long): how "chain"."""
+    """``path[0].compose(path[1]).compose(...)``, flat (chains may be long): how "chain",
+    or how "fold" for a long chain of stored relations (and their inverses)."""
     if len(path) == 1:
         return path[0]
     key = (path[0].rel.kind, "compose")
+    if len(path) >= FOLD:
+        folded = _fold(key, path)
+        if folded is not None:
+            return folded
     kinds, _, result_kind, _ = _compiled(key)
     compose = _composer(key)
     partial = []
@@ -305,6 +367,86 @@ def _chain(path: Sequence[Frag]) -> Frag:
     return chain
 
 
+#: Chains of at least this many stored relations are planned as one "fold" step.
+FOLD = 16
+
+
+def _fold(key: tuple[str, str], path: Sequence[Frag]) -> Frag | None:
+    """The chain as one fold of its stored relations (how "fold", ``args`` the path,
+    ``fold`` its relations), or None if it is not a chain of stored relations of the
+    operation's kind and their inverses.
+
+    Its result names are the left fold's, every constraint of every compose checked
+    (``_folder``): the same as ``_chain``'s last partial result, without the others."""
+    folder = _folder(key)
+    if folder is None:
+        return None
+    kind = key[0]
+    items = tuple(itertools.chain.from_iterable(map(_FOLDED, path)))
+    if len(items) != len(path) or set(map(_FIRST, map(_THIRD, items))) != {kind}:
+        return None  # a step that is not a stored relation (or its inverse), or a fold
+    names = folder(list(map(_NAMES, path)))
+    if names is None:
+        raise AssertionError(f"plan: {key} breaks a constraint")  # a planner bug
+    folded = Frag(
+        Rel(kind, names),
+        len(path) - 1 + sum(map(_SECOND, items)),  # a compose per step, and the inverses
+        "fold",
+        key,
+        tuple(path),
+        newest=max(map(_FIRST, items)),
+    )
+    folded.fold = items
+    return folded
+
+
+_FIRST, _SECOND, _THIRD = operator.itemgetter(0), operator.itemgetter(1), operator.itemgetter(2)
+_FOLDED, _NAMES = operator.attrgetter("fold"), operator.attrgetter("rel.names")
+
+
+_FOLDERS: dict[
+    tuple[str, str], Callable[[Sequence[tuple[str, ...]]], tuple[str, ...] | None] | None
+] = {}
+
+
+def _folder(
+    key: tuple[str, str],
+) -> Callable[[Sequence[tuple[str, ...]]], tuple[str, ...] | None] | None:
+    """The names of ``names[0].compose(names[1]).compose(...)`` as one compiled loop, or
+    None when a constraint of a compose breaks; None for an operation that does not fold.
+
+    An operation folds when its operands and result are one kind and each result slot
+    is the same slot of an operand: then slot i of the running result is slot i of the
+    first relation (a slot of ``self``) or of the latest one (of ``other``), so each
+    compose's constraints compare the first or the previous relation with the next one
+    (generated from the table's index pairs, no names in it)."""
+    if key in _FOLDERS:
+        return _FOLDERS[key]
+    kinds, constraints, result_kind, result = _compiled(key)
+    found = None
+    if len(kinds) == 2 and kinds[0] == kinds[1] == result_kind and all(
+        i == slot for slot, (_, i) in enumerate(result)
+    ):
+        running = {slot: ("f" if a == 0 else "q") for slot, (a, _) in enumerate(result)}
+
+        def ref(a: int, i: int) -> str:
+            return f"{running[i]}[{i}]" if a == 0 else f"p[{i}]"
+
+        tests = " or ".join(f"{ref(a, i)} != {ref(b, j)}" for (a, i), (b, j) in constraints)
+        items = ", ".join(f"{running[slot]}[{slot}]" for slot in range(len(result)))
+        source = "def fold(names):\n    f = q = names[0]\n"
+        source += "    for p in _islice(names, 1, None):\n"
+        if tests:
+            source += f"        if {tests}:\n            return None\n"
+        source += "        q = p\n"
+        source += f"    return ({items},)\n"
+        namespace: dict[str, Any] = {"_islice": itertools.islice}
+        exec(compile(source, f"<geotypes fold {key[0]}.{key[1]}>", "exec"), namespace)
+        found = namespace["fold"]
+    _FOLDERS[key] = found
+    return found
+
+
 def _zero(rel: Rel, entry: int) -> Frag:
     """A zero relation declared by ``rigid()``: a construction, shown in explain."""
     return Frag(rel, 1, "zero", entry=entry, newest=entry)
@@ -318,8 +460,10 @@ def _zero(rel: Rel, entry: int) -> Frag:
 class Step(NamedTuple):
     """One step: ``how`` is "load" (a stored relation ``entry``), "op" (the table
     operation ``op`` on earlier steps ``args``), "coincide" (``op`` is
-    ``as_point_of`` or ``as_reference_point_of``, of body ``extra[0]``) or "zero"
-    (a zero relation declared by ``rigid()``, entry ``entry``)."""
+    ``as_point_of`` or ``as_reference_point_of``, of body ``extra[0]``), "zero"
+    (a zero relation declared by ``rigid()``, entry ``entry``) or "fold" (a long
+    chain of ``op``, compose, on stored relations: ``fold`` holds each one's entry,
+    whether it is inverted, and its names; ``unfold`` writes it out step by step)."""
 
     how: str
     rel: Rel
@@ -327,6 +471,7 @@ class Step(NamedTuple):
     args: tuple[int, ...] = ()
     entry: int = -1
     extra: tuple[str, ...] = ()
+    fold: tuple[tuple[int, bool, Rel], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -340,7 +485,68 @@ class Plan:
     @property
     def entries(self) -> tuple[int, ...]:
         """The stored relations (and rigid declarations) the plan reads, in step order."""
-        return tuple(s.entry for s in self.steps if s.how in ("load", "zero"))
+        entries: list[int] = []
+        for step in self.steps:
+            if step.how in ("load", "zero"):
+                entries.append(step.entry)
+            elif step.how == "fold":
+                entries += (entry for entry, _, _ in step.fold)
+        return tuple(entries)
+
+
+def _operations(step: Step) -> int:
+    """The number of the table's operations a step applies."""
+    if step.how == "fold":
+        return len(step.fold) - 1 + sum(1 for _, inverted, _ in step.fold if inverted)
+    return 1 if step.how in ("op", "coincide", "zero") else 0
+
+
+def unfold(plan: Plan) -> Plan:
+    """The plan with each fold step written out as the chain it folds: the loads (and
+    inverses) of its relations, then one compose per relation after the first (the
+    steps ``_emit`` gives a chain that does not fold; ``explain`` shows these)."""
+    if all(step.how != "fold" for step in plan.steps):
+        return plan
+    steps: list[Step] = []
+    where: list[int] = []  # the plan's step -> its step here
+    loaded: dict[int, int] = {}
+    same: dict[tuple[object, ...], int] = {}
+
+    def add(step: Step) -> int:
+        if step.how == "load":
+            if step.entry not in loaded:
+                steps.append(step)
+                loaded[step.entry] = len(steps) - 1
+            return loaded[step.entry]
+        key = (step.how, step.op, step.args, step.entry, step.extra)
+        if key not in same:
+            steps.append(step)
+            same[key] = len(steps) - 1
+        return same[key]
+
+    for step in plan.steps:
+        if step.how != "fold":
+            where.append(add(step._replace(args=tuple(where[a] for a in step.args))))
+            continue
+        assert step.op is not None
+        kind = step.op[0]
+        operands: list[tuple[int, Rel]] = []
+        for entry, inverted, rel in step.fold:
+            index = add(Step("load", rel, None, (), entry))
+            if inverted:
+                inverse = (kind, "inverse")
+                rel = apply(inverse, (rel,))
+                index = add(Step("op", rel, inverse, (index,)))
+            operands.append((index, rel))
+        compose = _composer(step.op)
+        previous, rel = operands[0]
+        for index, other in operands[1:]:
+            names = compose(rel.names, other.names)
+            assert names is not None  # checked when planned
+            rel = Rel(kind, names)
+            previous = add(Step("op", rel, step.op, (previous, index)))
+        where.append(previous)
+    return Plan(plan.query, tuple(steps), plan.cost)
 
 
 def _emit(frag: Frag, query: Rel) -> Plan:
@@ -359,6 +565,10 @@ def _emit(frag: Frag, query: Rel) -> Plan:
                 steps.append(Step("load", f.rel, None, (), f.entry))
                 loaded[f.entry] = len(steps) - 1
             done[f] = loaded[f.entry]
+            continue
+        if f.how == "fold":  # one step (``done`` has it once: by identity)
+            steps.append(Step("fold", f.rel, f.op, (), -1, (), f.fold))
+            done[f] = len(steps) - 1
             continue
         if not ready:
             stack.append((f, True))
@@ -385,8 +595,7 @@ def _emit(frag: Frag, query: Rel) -> Plan:
             loaded[f.entry] = len(steps) - 1
     if steps[-1].rel != query:
         raise AssertionError(f"plan: derived {steps[-1].rel}, asked {query}")
-    cost = sum(1 for s in steps if s.how in ("op", "coincide", "zero"))
-    return Plan(query, tuple(steps), cost)
+    return Plan(query, tuple(steps), sum(_operations(s) for s in steps))
 
 
 # --------------------------------------------------------------------------
@@ -411,26 +620,130 @@ class Index:
     #: frame node -> (frame node, derivation of "one w.r.t. the other"): each stored
     #: pose and its inverse, derived once when the pose is added.
     poses: dict[str, list[tuple[str, Frag]]] = field(default_factory=dict)
+    #: Whether the stored poses form a forest (no chain of them closes a cycle): then
+    #: the chain between two frames is the only one (``tree_path``).
+    pose_forest: bool = True
+    #: The frame nodes' union-find (node -> a node of its component; roots map to
+    #: themselves) and each root's component size.
+    _parents: dict[str, str] = field(default_factory=dict)
+    _sizes: dict[str, int] = field(default_factory=dict)
+    #: The forest of poses, rooted: node -> (its parent, the derivation of "node w.r.t.
+    #: parent", of "parent w.r.t. node"); a root has none. Kept while ``pose_forest``.
+    _up: dict[str, tuple[str, Frag, Frag]] = field(default_factory=dict)
+
+    def component(self, node: str) -> str:
+        """The root of the component of poses ``node`` is in (itself if it has none)."""
+        parents = self._parents
+        parent = parents.get(node, node)
+        while parent != node:
+            grand = parents[parent]
+            parents[node] = grand  # path halving
+            node, parent = grand, parents[grand]
+        return node
+
+    def may_derive(self, rel: Rel) -> bool:
+        """False if the stored relations certainly derive no ``rel`` (a pose whose frames no
+        chain of stored poses joins, where no position or orientation is stored), else True
+        (the planner decides): the cycle check of ``add`` without a planner."""
+        if _family(rel.kind) != "Pose" or self.by_kind.get("Position"):
+            return True
+        if self.by_kind.get("Orientation"):
+            return True
+        _, pose, _, _, _ = _adding(rel.kind)
+        p, f, ref_p, ref_f = pose
+        names = rel.names
+        a = _frame_node(names[p], names[f])
+        b = _frame_node(names[ref_p], names[ref_f])
+        poses = self.poses
+        return a in poses and b in poses and self.component(a) == self.component(b)
+
+    def _join(self, a: str, b: str, forward: Frag, backward: Frag) -> None:
+        """Record a pose between frame nodes ``a`` and ``b`` (``forward``: a w.r.t. b,
+        ``backward``: b w.r.t. a) in the union-find and the rooted forest: the smaller
+        tree is rooted again at its end and hung under the other end."""
+        root_a, root_b = self.component(a), self.component(b)
+        if root_a == root_b:
+            self.pose_forest = False
+            self._up = {}  # the search decides from now on
+            return
+        sizes = self._sizes
+        size_a, size_b = sizes.pop(root_a, 1), sizes.pop(root_b, 1)
+        if self.pose_forest:
+            if size_a <= size_b:
+                self._root_at(a)
+                self._up[a] = (b, forward, backward)
+            else:
+                self._root_at(b)
+                self._up[b] = (a, backward, forward)
+        if size_a < size_b:
+            root_a, root_b = root_b, root_a
+        self._parents[root_a] = root_a
+        self._parents[root_b] = root_a
+        sizes[root_a] = size_a + size_b
+
+    def _root_at(self, node: str) -> None:
+        """Make ``node`` the root of its tree of poses (reverse the way to the root)."""
+        up = self._up
+        entry = up.pop(node, None)
+        while entry is not None:
+            parent, node_to_parent, parent_to_node = entry
+            following = up.pop(parent, None)
+            up[parent] = (node, parent_to_node, node_to_parent)
+            node, entry = parent, following
+
+    def tree_path(self, source: str, target: str) -> list[Frag]:
+        """The chain of poses from ``source`` to ``target`` while the poses form a forest
+        and both are in one tree (the only chain, so the cheapest: what ``cheapest_path``
+        returns), in order: up from each end to where the two ways meet."""
+        if source == target:
+            raise _NoPath()  # no chain of poses from a frame to itself in a forest
+        up = self._up
+        position: dict[str, int] = {}
+        ups: list[Frag] = []
+        node = source
+        while True:
+            position[node] = len(ups)
+            entry = up.get(node)
+            if entry is None:
+                break
+            node = entry[0]
+            ups.append(entry[1])
+        downs: list[Frag] = []
+        node = target
+        while node not in position:
+            entry = up.get(node)
+            if entry is None:
+                raise _NoPath()  # another tree (``component`` says so first)
+            node = entry[0]
+            downs.append(entry[2])
+        del ups[position[node] :]
+        downs.reverse()
+        return ups + downs
 
     def add(self, entry: int, rel: Rel) -> None:
         self.entries[entry] = rel
-        family, pose, domains, known, fixes = _adding(rel.kind)
+        kind, names = rel
+        family, pose, domains, known, fixes = _adding(kind)
         self.by_kind.setdefault(family, []).append(entry)
-        names = rel.names
         if pose:
             p, f, ref_p, ref_f = pose
             a = _frame_node(names[p], names[f])
             b = _frame_node(names[ref_p], names[ref_f])
             load = _load(entry, rel)
-            self.poses.setdefault(a, []).append((b, load))
-            self.poses.setdefault(b, []).append((a, _op((rel.kind, "inverse"), load)))
+            inverse = _op((kind, "inverse"), load)
+            self._join(a, b, load, inverse)
+            poses = self.poses
+            poses.setdefault(a, []).append((b, load))
+            poses.setdefault(b, []).append((a, inverse))
         for domain, i, j in domains:
-            ends = names if rel.kind == RIGID else (names[i], names[j])
             table = self.incidence.setdefault(domain, {})
-            for node in dict.fromkeys(ends):
-                table.setdefault(node, []).append(entry)
+            first, second = (names[0], names[1]) if kind == RIGID else (names[i], names[j])
+            table.setdefault(first, []).append(entry)
+            if second != first:
+                table.setdefault(second, []).append(entry)
+        sets = self.known
         for namespace, i in known:
-            self.known[namespace].add(names[i])
+            sets[namespace].add(names[i])
         for i, j, point in fixes:
             (self.points if point else self.frames).setdefault(names[i], (names[j], entry))
 
@@ -877,9 +1190,13 @@ class Planner:
         source = _frame_node(rel.slot("point"), rel.slot("orientation_frame"))
         target = _frame_node(rel.slot("ref_point"), rel.slot("ref_orientation_frame"))
         candidates: list[Frag] = []
-        if source in self.index.poses and target in self.index.poses:  # else no chain of poses
-            with contextlib.suppress(_NoPath):
-                candidates.append(self._shortest(source, target, self._pose_edges))
+        index = self.index
+        if source in index.poses and target in index.poses:  # else no chain of poses
+            if not index.pose_forest:
+                with contextlib.suppress(_NoPath):
+                    candidates.append(self._shortest(source, target, self._pose_edges))
+            elif index.component(source) == index.component(target):  # else no chain
+                candidates.append(_chain(index.tree_path(source, target)))
         # From the parts: only cheaper where positions or orientations are stored.
         if self.index.by_kind.get("Position") or self.index.by_kind.get("Orientation"):
             frame, ref_frame = rel.slot("orientation_frame"), rel.slot("ref_orientation_frame")
@@ -1179,21 +1496,35 @@ def _plural(namespace: str) -> str:
 
 def _is_self(rel: Rel) -> bool:
     """A relation of a primitive w.r.t. itself (positions: the same point, ...)."""
-    family = _family(rel.kind)
-    if rel.kind == RIGID:
-        return rel.names[0] == rel.names[1]
-    if family == "Position":
-        return rel.slot("point") == rel.slot("ref_point")
-    if family == "Orientation":
-        return rel.slot("orientation_frame") == rel.slot("ref_orientation_frame")
-    if family == "Pose":
-        return (rel.slot("point"), rel.slot("orientation_frame")) == (
-            rel.slot("ref_point"),
-            rel.slot("ref_orientation_frame"),
-        )
-    if rel.get("body") is None:  # gravity: of one body
+    kind, names = rel
+    sides = _SELF.get(kind)
+    if sides is None:
+        sides = _SELF[kind] = _self_sides(kind)
+    if not sides:  # gravity: of one body
         return False
-    return rel.slot("body") == rel.slot("ref_body")
+    one, other = sides
+    return bool(one(names) == other(names))
+
+
+def _self_sides(kind: str) -> tuple[Callable[[tuple[str, ...]], Any], ...]:
+    """The getters of the two sides ``_is_self`` compares, for a kind; () if it has one
+    side (gravity): a position's points, an orientation's frames, a pose's points and
+    frames, a rigid declaration's names, else the bodies."""
+    family = _family(kind)
+    if kind == RIGID:
+        return operator.itemgetter(0), operator.itemgetter(1)
+    index = _SLOT_INDEX[kind]
+    pairs = {
+        "Position": (("point",), ("ref_point",)),
+        "Orientation": (("orientation_frame",), ("ref_orientation_frame",)),
+        "Pose": (("point", "orientation_frame"), ("ref_point", "ref_orientation_frame")),
+    }.get(family, (("body",), ("ref_body",)))
+    if any(slot not in index for side in pairs for slot in side):
+        return ()
+    return tuple(operator.itemgetter(*(index[slot] for slot in side)) for side in pairs)
+
+
+_SELF: dict[str, tuple[Callable[[tuple[str, ...]], Any], ...]] = {}
 
 
 is_self = _is_self
