@@ -125,3 +125,51 @@ def test_appends_from_several_threads_are_all_kept() -> None:
     assert np.allclose(
         np.asarray(tg.pose("b", "b", "Base", "m", "m", "Map", at=t).relation), exact(t)
     )
+
+
+@pytest.mark.parametrize("pure", [False, True], ids=["compiled", "pure-python"])
+def test_an_append_carries_caches_that_readers_are_filling(
+    pure: bool, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Each append carries the per-segment caches over to the new state while readers of
+    the old state add to them (a batch's columns, a single stamp's segment rows): the
+    carry must copy, not iterate a dict that another thread is growing."""
+    if pure:  # the single stamps through _series.at_one, which fills the segment rows
+        monkeypatch.setattr("geotypes.graph._time._series_at", None)
+    tg = TemporalRelationGraph(window_ns=64 * STEP)  # old segments dropped as it goes
+    tg.append(sample(0), 0)
+    tg.append(sample(1), STEP)
+    done = threading.Event()
+    failures: list[BaseException] = []
+
+    def writer() -> None:
+        try:
+            for i in range(2, 10 * COUNT):
+                tg.append(sample(i), i * STEP)
+        except BaseException as error:
+            failures.append(error)
+        finally:
+            done.set()
+
+    def reader(seed: int) -> None:
+        rng = np.random.default_rng(seed)
+        try:
+            while not done.is_set():
+                oldest, newest = tg.window(("b", "b", "Base", "m", "m", "Map", "m"))
+                t = np.sort(rng.integers(oldest, newest + 1, size=4))
+                try:
+                    tg.pose("b", "b", "Base", "m", "m", "Map", at=t)
+                    tg.pose("b", "b", "Base", "m", "m", "Map", at=int(t[0]))
+                except SemanticError as error:  # the window moved on past t
+                    if error.code != "geo-time-extrapolation":
+                        raise
+        except BaseException as error:
+            failures.append(error)
+
+    threads = [threading.Thread(target=reader, args=(seed,)) for seed in range(3)]
+    threads.append(threading.Thread(target=writer))
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=120)
+    assert not failures, failures

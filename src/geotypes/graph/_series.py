@@ -189,13 +189,16 @@ class State:
 
     def carried(self, stamps: Stamps, numbers: Array) -> State:
         """A later state of the same samples plus newer ones (or fewer older ones): the
-        per-segment rows stay valid (they are keyed by stamp), nothing else does."""
+        per-segment rows stay valid (they are keyed by stamp), nothing else does.
+
+        Readers of this state add to its caches while the writer carries them over: each
+        dict is copied (one step under the GIL) before it is iterated."""
         state = State(stamps, numbers)
-        for key, rows in self.cache.items():
+        for key, rows in dict(self.cache).items():
             if key.startswith("rows:"):
                 if len(rows) > 2 * len(stamps) + 16:  # drop segments no longer kept
                     first = int(stamps[0]) if len(stamps) else 0
-                    rows = {t: r for t, r in rows.items() if t >= first}
+                    rows = {t: r for t, r in dict(rows).items() if t >= first}
                 state.cache[key] = rows
         return state
 
