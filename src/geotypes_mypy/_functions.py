@@ -91,7 +91,15 @@ from geotypes.rules import (
 from geotypes_mypy._arguments import star2_item, star_item
 from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
 from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
-from geotypes_mypy._names import Names, Role, literal_of, names_of, unknown_name, unknown_side
+from geotypes_mypy._names import (
+    Names,
+    Role,
+    kept_literals,
+    literal_of,
+    names_of,
+    unknown_name,
+    unknown_side,
+)
 from geotypes_mypy._operations import PACKAGE
 from geotypes_mypy._typevars import is_name, names_differ, unknown, variable_of
 
@@ -766,11 +774,12 @@ def _note(ctx: FunctionContext | MethodContext, message: str, context: Context) 
 def _result_name(names: Names) -> Type:
     """The type a name variable takes in the result: its argument's, but a plain ``str``
     is an unknown name (``Any``), as in a constructor's result, so that the result is
-    accepted where literal names are annotated (a return, an assignment)."""
+    accepted where literal names are annotated (a return, an assignment); a union of
+    inferred literals (a loop over ``Final`` names) stays literal when stored."""
     proper = get_proper_type(names.type)
     if isinstance(proper, Instance) and proper.type.fullname == "builtins.str":
         return unknown_name()
-    return names.type
+    return kept_literals(names.type) if names.atoms() is not None else names.type
 
 
 def unbound_result(plan: Plan, ctx: FunctionContext | MethodContext) -> Type:

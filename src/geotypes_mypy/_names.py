@@ -217,6 +217,16 @@ def literal_of(typ: Type) -> ProperType:
     return proper
 
 
+def kept_literals(typ: Type) -> Type:
+    """``typ`` with the literal behind each member (``Literal['e']? | Literal['f']?``,
+    as iterating a tuple of ``Final`` names gives, becomes ``Literal['e', 'f']``): mypy
+    widens an inferred literal to ``str`` where a result is stored, a literal type stays."""
+    proper = get_proper_type(typ)
+    if isinstance(proper, UnionType) and names_of(proper).atoms() is not None:
+        return UnionType.make_union([literal_of(item) for item in proper.items])
+    return literal_of(typ)
+
+
 def names_of(typ: Type) -> Names:
     """The literal names (or roles) a slot type allows, or unknown."""
     proper = literal_of(typ)

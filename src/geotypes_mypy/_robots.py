@@ -24,7 +24,7 @@ from mypy.types import Instance, LiteralType, TupleType, Type, get_proper_type
 from geotypes.rules import GRAPH_MESSAGES, RELATIONS, did_you_mean, format_link_error, quote
 from geotypes_mypy._codes import NAME
 from geotypes_mypy._graph import GRAPH, QUERIES
-from geotypes_mypy._names import literal_of, names_of
+from geotypes_mypy._names import kept_literals, literal_of, names_of
 
 __all__ = ["ROBOT", "ROBOT_GRAPH", "graph_method", "reader_hook", "robot_hook"]
 
@@ -124,9 +124,8 @@ def _result(method: str, ctx: MethodContext, default: Type) -> Type:
         return default
     given: dict[int, Type] = {}
     for which, typ, _ in _link_types(method, ctx):
-        values = _literals(typ)
-        if values is not None and len(values) == 1:
-            given[which] = literal_of(typ)
+        if _literals(typ) is not None:  # one literal, or a union of them (``for l in LINKS``)
+            given[which] = kept_literals(typ)
     if not given:
         return default
     args = [given.get(which, arg) for which, arg in zip(pattern, proper.args, strict=True)]
