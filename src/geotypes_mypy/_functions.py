@@ -41,12 +41,14 @@ from mypy.nodes import (
     ARG_STAR,
     ARG_STAR2,
     FUNC_NO_INFO,
+    CallExpr,
     Context,
     Decorator,
     Expression,
     FuncDef,
     FuncItem,
     OverloadedFuncDef,
+    RefExpr,
     SymbolNode,
     TypeInfo,
 )
@@ -187,6 +189,27 @@ def declared_signature(node: SymbolNode | None) -> CallableType | Overloaded | N
     if isinstance(node, OverloadedFuncDef) and isinstance(node.type, Overloaded):
         return node.type
     return None
+
+
+#: A call of a function under ``functools.cache`` is a call of the cache's wrapper.
+CACHE_CALL = "functools._lru_cache_wrapper.__call__"
+_CACHES = frozenset({"functools.cache", "functools.lru_cache"})
+
+
+def cached_function(context: Context) -> Decorator | None:
+    """The function a call of a cache's wrapper calls, if ``@functools.cache`` (or
+    ``@functools.lru_cache``, ``@functools.lru_cache(...)``) is its only decorator and
+    it is no method: the wrapper's call has the function's own signature."""
+    callee = context.callee if isinstance(context, CallExpr) else None
+    node = callee.node if isinstance(callee, RefExpr) else None
+    if not isinstance(node, Decorator) or len(node.decorators) != 1:
+        return None
+    if node.func.info is not FUNC_NO_INFO:
+        return None
+    decorator = node.decorators[0]
+    if isinstance(decorator, CallExpr):
+        decorator = decorator.callee
+    return node if isinstance(decorator, RefExpr) and decorator.fullname in _CACHES else None
 
 
 def label_of(node: SymbolNode | None, fullname: str) -> str:
@@ -882,6 +905,8 @@ class UserFunctions:
     def signature_hook(
         self, fullname: str
     ) -> Callable[[FunctionSigContext | MethodSigContext], CallableType] | None:
+        if fullname == CACHE_CALL:
+            return self.guard(self._cached_signature, _default_signature, "a cached function")
         label = self.label(fullname)
         if label is None:
             return None
@@ -939,9 +964,43 @@ class UserFunctions:
                 current = item
         return plans, others, current
 
+    def _cached(self, context: Context) -> tuple[str, CallableType] | None:
+        """The label and declared signature of the cached function a call calls, if it
+        mentions relations."""
+        node = cached_function(context)
+        signature = declared_signature(node)
+        if node is None or not isinstance(signature, CallableType):
+            return None
+        if not mentions_relations(signature):
+            return None
+        return label_of(node, node.fullname), signature
+
+    def _cached_signature(self, ctx: FunctionSigContext | MethodSigContext) -> CallableType:
+        """A cached function's call: the function's own signature, loosened as its call."""
+        cached = self._cached(ctx.context)
+        if cached is None:
+            return ctx.default_signature
+        label, signature = cached
+        hook = self.signature_hooks.get(label)
+        if hook is None:
+            hook = self.signature_hooks[label] = self._signature_hook(label)
+        return hook(ctx._replace(default_signature=signature))
+
+    def _cached_result(self, ctx: FunctionContext | MethodContext) -> Type:
+        cached = self._cached(ctx.context)
+        if cached is None:
+            return ctx.default_return_type
+        label = cached[0]
+        hook = self.result_hooks.get(label)
+        if hook is None:
+            hook = self.result_hooks[label] = self._result_hook(label)
+        return hook(ctx)
+
     def result_hook(
         self, fullname: str
     ) -> Callable[[FunctionContext | MethodContext], Type] | None:
+        if fullname == CACHE_CALL:
+            return self.guard(self._cached_result, _default_return, "a cached function")
         label = self.label(fullname)
         if label is None:
             return None
@@ -973,3 +1032,7 @@ class UserFunctions:
 
 def _default_signature(ctx: FunctionSigContext | MethodSigContext) -> CallableType:
     return ctx.default_signature
+
+
+def _default_return(ctx: FunctionContext | MethodContext) -> Type:
+    return ctx.default_return_type

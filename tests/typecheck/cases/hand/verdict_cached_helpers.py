@@ -37,7 +37,7 @@ def cached_helpers_keep_their_names() -> None:
     reveal_type(bounded("a", "b"))
     # N: Revealed type is "geotypes.PositionCoord[Literal['a'], Literal['a'], Literal['b'], Literal['b'], Literal['b']]"
     reveal_type(bare("a", "b"))
-    link("a", "b").compose(link("b", "c"))  # correct: no error
+    link("a", "b").compose(bounded("b", "b"))  # correct: no error
 
 
 def wrong_chains_of_cached_helpers() -> None:
