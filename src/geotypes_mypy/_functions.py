@@ -51,6 +51,7 @@ from mypy.nodes import (
     RefExpr,
     SymbolNode,
     TypeInfo,
+    Var,
 )
 from mypy.options import Options
 from mypy.plugin import (
@@ -289,15 +290,59 @@ def _loosen_relations(typ: Type, loose: Type) -> Type:
     return typ
 
 
+def class_name_variables(info: TypeInfo) -> frozenset[TypeVarId]:
+    """The type variables of a user's generic class that stand for names: those in a
+    relation slot of one of its methods' signatures or attributes' types (the class's
+    own body; ``Arm(Generic[B])`` with ``pose_of(self, p: PositionCoord[C, C, B, B, B])``)."""
+    if not info.defn.type_vars:
+        return frozenset()
+    own = {v.id for v in info.defn.type_vars if isinstance(v, TypeVarType)}
+    found: set[TypeVarId] = set()
+    for symbol in info.names.values():
+        node = symbol.node
+        if isinstance(node, Decorator):
+            node = node.func
+        types: list[Type] = []
+        if isinstance(node, (FuncDef, OverloadedFuncDef)) and node.type is not None:
+            for item in node.type.items if isinstance(node.type, Overloaded) else [node.type]:
+                if isinstance(item, CallableType):
+                    types += [*item.arg_types, returned(item.ret_type)]
+        elif isinstance(node, Var) and node.type is not None:
+            types.append(node.type)
+        for typ in types:
+            for relation in _relation_items(typ):
+                related = relation_of(relation)
+                assert related is not None
+                for arg in related[1].args:
+                    variable = get_proper_type(arg)
+                    if isinstance(variable, TypeVarType) and variable.id in own:
+                        found.add(variable.id)
+    return frozenset(found)
+
+
+def _constructed_class_variables(signature: CallableType) -> frozenset[TypeVarId]:
+    """A user's generic class called to build an instance: its name type variables."""
+    if not signature.is_type_obj():
+        return frozenset()
+    info = signature.type_object()
+    if info.module_name == PACKAGE or info.module_name.startswith(f"{PACKAGE}."):
+        return frozenset()
+    return class_name_variables(info)
+
+
 def _name_variables(signature: CallableType) -> dict[TypeVarId, TypeVarType]:
     """The signature's own type variables that stand for names (in a relation slot, or
-    a container's relation slot); constrained ones only to literal names."""
+    a container's relation slot; for a class's constructor, those its methods and
+    attributes use as names); constrained ones only to literal names."""
     candidates = {
         v.id: v
         for v in signature.variables
         if isinstance(v, TypeVarType) and all(_literal_constraint(c) for c in v.values)
     }
     found: dict[TypeVarId, TypeVarType] = {}
+    for variable_id in _constructed_class_variables(signature):
+        if variable_id in candidates:
+            found[variable_id] = candidates[variable_id]
     for typ in (*signature.arg_types, returned(signature.ret_type)):
         for item in _relation_items(typ):
             related = relation_of(item)
@@ -884,7 +929,9 @@ class UserFunctions:
             return cached[1]
         label = None
         items = signature.items if isinstance(signature, Overloaded) else [signature]
-        if any(item is not None and mentions_relations(item) for item in items):
+        if any(item is not None and mentions_relations(item) for item in items) or (
+            isinstance(symbol, TypeInfo) and signature is not None and class_name_variables(symbol)
+        ):
             label = label_of(symbol, fullname)
         self.decisions[fullname] = (signature, label)
         return label
