@@ -64,7 +64,7 @@ from geotypes.rules import (
     format_violation,
 )
 from geotypes_mypy._arguments import by_parameter, has_splat
-from geotypes_mypy._codes import ERROR_CODES, NAME, UNCHECKED
+from geotypes_mypy._codes import ERROR_CODES, NAME, UNCHECKED, distinct_unchecked
 from geotypes_mypy._names import (
     from_error,
     is_str_enum,
@@ -183,10 +183,9 @@ def _check_pinned(
         from_error(given_names) or from_error(expected_names)
     ):
         side = unknown_side(given_names, expected_names)
+        message = format_unchecked(None, relation.name, constraint, side.shown())
         ctx.api.fail(
-            format_unchecked(None, relation.name, constraint, side.shown()),
-            context,
-            code=UNCHECKED,
+            distinct_unchecked(ctx.api, message, context, ctx.context), context, code=UNCHECKED
         )
 
 

@@ -92,7 +92,7 @@ from geotypes.rules import (
     quote,
 )
 from geotypes_mypy._arguments import star2_item, star_item
-from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
+from geotypes_mypy._codes import ERROR_CODES, UNCHECKED, distinct_unchecked
 from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
 from geotypes_mypy._names import (
     Names,
@@ -522,6 +522,7 @@ class _Call:
     def unchecked(self, message: str, at: Context) -> None:
         if message not in self.reported and not self.quiet:
             self.reported.add(message)
+            message = distinct_unchecked(self.ctx.api, message, at, self.ctx.context)
             self.ctx.api.fail(message, at, code=UNCHECKED)
 
     def union_note(self, given: Names, expected: Names, at: Context) -> None:

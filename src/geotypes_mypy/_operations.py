@@ -60,7 +60,7 @@ from geotypes.rules import (
     quote,
 )
 from geotypes_mypy._arguments import by_parameter, too_many
-from geotypes_mypy._codes import ERROR_CODES, KIND, UNCHECKED
+from geotypes_mypy._codes import ERROR_CODES, KIND, UNCHECKED, distinct_unchecked
 from geotypes_mypy._codes import NAME as NAME_CODE
 from geotypes_mypy._names import (
     Names,
@@ -345,7 +345,9 @@ def operation_result(op: Operation, ctx: MethodContext) -> Type:
             )
             if message not in reported:
                 reported.add(message)
-                ctx.api.fail(message, site.context(violation.constraint.given[0]), code=UNCHECKED)
+                at = site.context(violation.constraint.given[0])
+                message = distinct_unchecked(ctx.api, message, at, ctx.context)
+                ctx.api.fail(message, at, code=UNCHECKED)
 
         for violation in unchecked:
             if from_error(violation.given) or from_error(violation.expected):

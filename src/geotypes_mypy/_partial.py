@@ -16,7 +16,7 @@ from mypy.plugin import FunctionContext
 from mypy.types import FunctionLike, Type, get_proper_type
 
 from geotypes.rules import RELATIONS
-from geotypes_mypy._codes import UNCHECKED
+from geotypes_mypy._codes import UNCHECKED, distinct_unchecked
 
 PARTIAL: Final = "functools.partial"
 
@@ -52,9 +52,9 @@ def partial_hook() -> Callable[[FunctionContext], Type] | None:
         if ctx.arg_types and ctx.arg_types[0]:
             relation = _relation_class(ctx.arg_types[0][0])
             if relation is not None:
-                ctx.api.fail(
-                    PARTIAL_UNCHECKED.format(relation=relation), ctx.context, code=UNCHECKED
-                )
+                message = PARTIAL_UNCHECKED.format(relation=relation)
+                message = distinct_unchecked(ctx.api, message, ctx.context, ctx.context)
+                ctx.api.fail(message, ctx.context, code=UNCHECKED)
         return result
 
     return hook
