@@ -124,6 +124,43 @@ def kind_hints(row: oracle.Row, operand: str, given: str) -> list[str]:
     ]
 
 
+def union_form_error(row: oracle.Row, names: dict[str, tuple[tuple[str, ...], ...]]) -> Message:
+    """The error of a call of an operation with forms whose operands' slots hold unions
+    of literals (``names``: the members of each slot) and some member combination fits
+    no form: the forms, the given unions, and the code of the first constraint of the
+    nearest form that some pair of members breaks (as ``oracle.form_error`` words it for
+    single names, semantics.md's union rule: a union must hold one of its members)."""
+    kinds_of = kinds(row)
+
+    def members(ref: tuple[str, str]) -> tuple[str, ...]:
+        return names[ref[0]][oracle.SLOTS[kinds_of[ref[0]]].index(ref[1])]
+
+    def shown(ref: tuple[str, str]) -> str:
+        return " | ".join(f'"{member}"' for member in sorted(members(ref)))
+
+    def broken(constraint: tuple[tuple[str, str], tuple[str, str]]) -> bool:
+        return any(a != b for a in members(constraint[0]) for b in members(constraint[1]))
+
+    _, own = oracle.form_constraints(row)
+    described = [
+        f"a {form} ({', '.join(f'{oracle.WORDS[g[1]]} {shown(e)}' for g, e in form_own)})"
+        for (form, _), form_own in zip(row.forms, own, strict=True)
+    ]
+    given_refs: list[tuple[str, str]] = []
+    for form_own in own:
+        given_refs += [g for g, _ in form_own if g not in given_refs]
+    operand = given_refs[0][0]
+    given = ", ".join(f"{oracle.WORDS[g[1]]} {shown(g)}" for g in given_refs)
+    failing = [[c for c in form if broken(c)] for form in own]
+    nearest = min(range(len(own)), key=lambda i: len(failing[i]))
+    (_, g_slot), (_, e_slot) = failing[nearest][0]
+    text = (
+        f"{label(row)}: the {oracle._roles(row)[operand]} must be "
+        f"{', '.join(described[:-1])} or {described[-1]}; given {given}"
+    )
+    return Message(oracle.code_of(g_slot, e_slot), text)
+
+
 def pinned_error(kind: str, ref_frame: str, coord_frame: str) -> Message:
     """An orientation or pose not expressed in its reference orientation frame."""
     return Message(

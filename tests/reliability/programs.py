@@ -22,7 +22,9 @@ from its seed.
 from __future__ import annotations
 
 import ast
+import itertools
 import random
+import sys
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Protocol, TypeVar
@@ -118,6 +120,8 @@ PRELUDE = (
 # ruff: noqa
 from __future__ import annotations
 
+import asyncio
+import functools
 from typing import TYPE_CHECKING, Any, Final, Literal, TypeVar
 
 from geotypes import checked
@@ -138,6 +142,9 @@ if TYPE_CHECKING:
     + frames.PRELUDE
     + '''
 FAILED: list[tuple[int, str, str, tuple[str, ...]]] = []
+# constructor class methods stored in variables (checked as the class methods)
+FROM_RT = PoseCoord.from_rotation_translation
+FROM_RPY = PoseCoord.from_rpy_translation
 
 
 def failed(error: SemanticError) -> None:
@@ -147,6 +154,16 @@ def failed(error: SemanticError) -> None:
     FAILED.append((tb.tb_lineno if tb is not None else 0, error.code, str(error), notes))
 
 '''
+)
+
+
+#: ``StrEnum`` members as names (Python 3.11+): ``Name.e`` is the name "e".
+ENUM_NAMES = sys.version_info >= (3, 11)
+ENUM_MEMBERS = (*ALL_NAMES, "z")
+ENUM_PRELUDE = (
+    ["from enum import StrEnum", "", "", "class Name(StrEnum):"]
+    + [f"    {n} = {n!r}" for n in ENUM_MEMBERS]
+    + ["", ""]
 )
 
 
@@ -166,6 +183,10 @@ class Builder:
         self.subclasses: dict[str, tuple[str, Names]] = {}
         self.helpers: set[str] = set()
         self.letters: set[str] = set()
+        self.makers: dict[str, tuple[str, list[int]]] = {}
+        self.enums = ENUM_NAMES and chooser.chance(50)
+        if self.enums:
+            self.out += ENUM_PRELUDE
 
     def emit(self, text: str) -> int:
         self.out.append(text)
@@ -178,7 +199,9 @@ class Builder:
     # ---------------------------------------------------------------- names
 
     def name_expr(self, name: str) -> str:
-        """A literal name: a string, or a ``Final`` constant holding it."""
+        """A literal name: a string, a ``Final`` constant or a ``StrEnum`` member holding it."""
+        if self.enums and name in ENUM_MEMBERS and self.c.chance(15):
+            return f"Name.{name}"
         if name and self.c.chance(15):
             constant = self.finals.get(name)
             if constant is None:
@@ -220,14 +243,67 @@ class Builder:
                 rotation = "[[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]"
                 translation = "[1.0, 2.0, 3.0]"
                 arguments = ", ".join([*parts, rotation, translation])
+                how = self.c.choice(("class", "stored", "stored_rpy"))
+                if how == "stored":  # a class method stored in a variable
+                    return f"FROM_RT({arguments})", shown
+                if how == "stored_rpy":
+                    return f"FROM_RPY({', '.join([*parts, '[0.1, 0.2, 0.3]', translation])})", shown
                 call = f"{cls}.from_rotation_translation({arguments})"
                 return call, shown
             parts.append(f"numbers={numbers(kind)}" if keyword else numbers(kind))
         return f"{cls}({', '.join(parts)})", shown
 
+    def cached_maker(self, kind: str) -> tuple[str, list[int]]:
+        """Define (once) ``make_<kind>``, a helper generic over names under
+        ``functools.cache`` (or ``lru_cache``) that builds ``kind`` from bare names; and
+        the slot indices its parameters fill, in order (a pinned frame's two slots one)."""
+        known = self.makers.get(kind)
+        if known is not None:
+            return known
+        slots = oracle.SLOTS[kind]
+        variable = list(range(len(slots)))
+        if kind in oracle.PINNED:
+            variable[slots.index("coord_frame")] = slots.index("ref_orientation_frame")
+        params = list(dict.fromkeys(variable))
+        function = f"make_{kind}"
+        for index in params:
+            if f"M{index}" not in self.letters:
+                self.letters.add(f"M{index}")
+                self.emit(f'M{index} = TypeVar("M{index}", bound=str)')
+        cache = self.c.choice(("functools.cache", "functools.lru_cache(maxsize=None)"))
+        signature = ", ".join(f"n{i}: M{i}" for i in params)
+        returned = f"{kind}[{', '.join(f'M{v}' for v in variable)}]"
+        arguments = [f"n{v}" for v in variable]
+        if is_coord(kind):
+            arguments.append(numbers(kind))
+        self.emit("")
+        self.emit("")
+        self.emit(f"@{cache}")
+        self.emit(f"def {function}({signature}) -> {returned}:")
+        self.emit(f"    return {kind}({', '.join(arguments)})")
+        self.emit("")
+        self.emit("")
+        self.makers[kind] = (function, params)
+        return function, params
+
+    def reveal_text(self, kind: str, names: Names) -> str:
+        """The note ``reveal_type`` prints for a relation of ``kind`` with ``names``."""
+        return f'Revealed type is "{expect.revealed(kind, names)}"'
+
     def define(self, kind: str, names: Names) -> Var:
         """A new module-level variable holding a valid relation."""
         ref = self.fresh()
+        if self.c.chance(8):  # from a cached helper generic over names
+            function, params = self.cached_maker(kind)
+            expr = f"{function}({', '.join(self.name_expr(names[i]) for i in params)})"
+            self.emit(f"{ref} = {expr}")
+            var = Var(ref, kind, names, kind)
+            self.vars.append(var)
+            if self.c.chance(40):
+                self.emit("if TYPE_CHECKING:")
+                reveal = self.emit(f"    reveal_type({ref})")
+                self.lines[reveal] = Line(reveal=self.reveal_text(kind, names))
+            return var
         expr, shown = self.construct_expr(kind, names)
         if shown == kind and self.c.chance(10):  # (a subclass would be shown as its base)
             annotation = self.annotation(kind, names)
@@ -342,10 +418,15 @@ class LiteralProgram(Builder):
             refs[param] = self.name_argument(names[param][0])
         line = Line()
         shape = self.c.choice(
-            ("method", "method", "keyword", "unbound", "stored", "function", "helper")
+            (
+                *("method", "method", "keyword", "unbound", "stored", "function", "helper"),
+                *("async", "class_attribute"),
+            )
         )
-        if mode == "kind" and shape == "helper":
+        if mode == "kind" and shape in ("helper", "async"):
             shape = "method"  # a wrong kind at a helper's boundary is mypy's arg-type
+        if shape == "class_attribute" and row.subject is None:
+            shape = "method"  # (a class method: the class's own call)
         if row.name in oracle.OPERATORS and shape not in ("method", "function", "helper"):
             shape = "method"  # an operator is written as one: a + b, k * a, a / k
         if shape == "stored" and row.names:
@@ -361,6 +442,11 @@ class LiteralProgram(Builder):
             line.notes = [] if nested else expect.helper_hints(row, names, function)
             line.runtime = frozenset(line.static)
             shape = "nested" if nested else shape
+        elif shape == "async":  # an async helper, awaited
+            function = self.helper(row, asynchronous=True)
+            line.static = expect.helper_violations(row, names, function)
+            line.notes = expect.helper_hints(row, names, function)
+            line.runtime = frozenset(line.static)
         elif mode == "kind":
             victim = self.c.choice(operands[1:] if row.name in oracle.OPERATORS else operands)
             if victim == "self":  # a wrong subject can only be passed through the class
@@ -402,11 +488,25 @@ class LiteralProgram(Builder):
             or (shape in ("function", "helper", "nested") and self.c.chance(30))
             else positional
         )
-        if shape in ("helper", "nested"):
-            callee = helper_name(row, shape == "nested")
+        if shape in ("helper", "nested", "async"):
+            callee = helper_name(row, shape == "nested", shape == "async")
             if row.subject is not None:
                 subject = refs["self"]
                 args = [f"subject={subject}", *args] if args is keywords else [subject, *args]
+        elif shape == "class_attribute":  # class Ops: compose = PositionCoord.compose
+            ops = self.fresh("Ops")
+            self.emit("")
+            self.emit("")
+            self.emit(f"class {ops}:")
+            self.emit(f"    {row.name} = {row.owner}.{row.name}")
+            self.emit("")
+            self.emit("")
+            callee = f"{ops}.{row.name}"
+            args = [refs["self"], *positional]
+            kind_error = any(message.code == "geo-kind" for message in line.static)
+            if row.forms and kind_error:  # an overloaded operation no item fits: mypy's
+                line.loose = True
+                line.static, line.notes = [Message("call-overload", "")], []
         elif row.subject is None:
             callee = f"{row.owner}.{row.name}"
             if shape == "unbound":
@@ -434,6 +534,10 @@ class LiteralProgram(Builder):
             # a stored class method or unbound operation is checked by the plugin as the
             # operation (geotypes_mypy/_stored.py)
         call = f"{callee}({', '.join(args)})"
+        if shape == "async":
+            self.operations += 1
+            self.awaited(call, line, row, names)
+            return
         if row.name in oracle.OPERATORS and shape not in ("helper", "nested"):
             (arg,) = positional
             symbol = oracle.OPERATORS[row.name]
@@ -477,10 +581,43 @@ class LiteralProgram(Builder):
                     reveal=f'Revealed type is "{expect.revealed(kind, result)}"'
                 )
 
-    def helper(self, row: oracle.Row, nested: bool = False) -> str:
+    def awaited(self, call: str, line: Line, row: oracle.Row, names: dict[str, Names]) -> None:
+        """``await`` an async helper's call in a coroutine run by ``asyncio.run``: a
+        correct call's result is revealed there and returned, a broken one caught."""
+        step = self.fresh("astep_")
+        result = None if line.runtime else expect.result_names(row, names)
+        self.emit("")
+        self.emit("")
+        if result is not None and row.result is not None:
+            kind = row.result.kind
+            target = self.fresh()
+            self.emit(f"async def {step}() -> {self.annotation(kind, result)}:")
+            number = self.emit(f"    result = await {call}")
+            self.emit("    if TYPE_CHECKING:")
+            reveal = self.emit("        reveal_type(result)")
+            self.emit("    return result")
+            self.lines[reveal] = Line(reveal=f'Revealed type is "{expect.revealed(kind, result)}"')
+            self.emit("")
+            self.emit("")
+            self.emit(f"{target} = asyncio.run({step}())")
+            self.vars.append(Var(target, kind, result, kind))
+            self.results[target] = (kind, result)
+        else:
+            self.emit(f"async def {step}() -> None:")
+            self.emit("    try:")
+            number = self.emit(f"        await {call}")
+            self.emit("    except SemanticError as error:")
+            self.emit("        failed(error)")
+            self.emit("")
+            self.emit("")
+            self.emit(f"asyncio.run({step}())")
+        self.lines[number] = line
+
+    def helper(self, row: oracle.Row, nested: bool = False, asynchronous: bool = False) -> str:
         """Define (once) a user's helper generic over names that performs ``row``
-        (``nested``: each relation parameter a list of them, the first one used)."""
-        function = helper_name(row, nested)
+        (``nested``: each relation parameter a list of them, the first one used;
+        ``asynchronous``: an ``async def``)."""
+        function = helper_name(row, nested, asynchronous)
         if function in self.helpers:
             return function
         self.helpers.add(function)
@@ -515,11 +652,80 @@ class LiteralProgram(Builder):
         self.emit("")
         self.emit("")
         self.emit("@checked")
-        self.emit(f"def {function}({', '.join(params)}) -> {returned}:")
+        define = "async def" if asynchronous else "def"
+        self.emit(f"{define} {function}({', '.join(params)}) -> {returned}:")
         self.emit(f"    return {body}")
         self.emit("")
         self.emit("")
         return function
+
+    def union_forms(self) -> None:
+        """An operation with alternative forms (``integrate``) given an argument whose
+        names in the forms' slots are unions of literals (``frame: Literal["a", "b"]``):
+        fine when every member fits some form (the union rule), else the form error with
+        the unions; run with one member (a failing one, if any)."""
+        row = self.c.choice([r for r in oracle.ROWS if r.forms])
+        assert row.subject is not None
+        forms = oracle.form_rows(row)
+        bound: dict[str, str] = {}
+        subject = self.define(
+            row.subject.kind, _random_names(self.c, row.subject.kind, row.subject.letters, bound)
+        )
+        _fits(row.subject, subject.names, bound)
+        for letter, name in zip(row.subject.letters, subject.names, strict=True):
+            bound.setdefault(letter, name)
+        (operand, pattern), *rest = forms[0].args
+        assert not rest
+        assert not row.names
+        kind = pattern.kind
+        slots = oracle.SLOTS[kind]
+        members: list[tuple[str, ...]] = []
+        choices: list[list[str]] = []
+        for index in range(len(slots)):
+            wanted = []
+            for form in forms:
+                letter = dict(form.args)[operand].letters[index]
+                if letter not in bound:
+                    bound[letter] = self.c.choice(POOLS[expect.slot_category(kind, index)])
+                wanted.append(bound[letter])
+            # a slot the forms differ in: a union of their names and a wrong one ("z")
+            choices.append(sorted({*wanted, "z"}) if index in _form_slots(row) else wanted[:1])
+            members.append(tuple(sorted({self.c.choice(choices[-1]) for _ in range(2)})))
+        if all(len(m) == 1 for m in members):  # at least one union
+            index = min(_form_slots(row))
+            members[index] = tuple(sorted({*members[index], *(choices[index][:2])}))[:2]
+            if len(members[index]) == 1:
+                members[index] = tuple(choices[index][:2])
+        combos = [tuple(c) for c in itertools.product(*members)]
+        failing = [c for c in combos if oracle.form_error(row, {"self": subject.names, operand: c})]
+        run = self.c.choice(failing or combos)
+        line = Line()
+        if failing:
+            line.static = [expect.union_form_error(row, {"self": subject.names, operand: members})]
+            error = oracle.form_error(row, {"self": subject.names, operand: run})
+            assert error is not None
+            line.runtime = frozenset({Message(error.code, error.message(expect.label(row)))})
+        unions = [i for i, m in enumerate(members) if len(m) > 1]
+        step = self.fresh("union_step_")
+        params = ", ".join(
+            f"n{i}: Literal[{', '.join(repr(n) for n in members[i])}]" for i in unions
+        )
+        parts = [f"n{i}" if i in unions else repr(m[0]) for i, m in enumerate(members)]
+        if is_coord(kind):
+            parts.append(numbers(kind))
+        extra = ", ".join("0.1" for _ in row.extra)
+        self.emit("")
+        self.emit("")
+        self.emit(f"def {step}({params}) -> None:")
+        self.emit("    try:")
+        number = self.emit(f"        {subject.ref}.{row.name}({kind}({', '.join(parts)}), {extra})")
+        self.emit("    except SemanticError as error:")
+        self.emit("        failed(error)")
+        self.emit("")
+        self.emit("")
+        self.emit(f"{step}({', '.join(repr(run[i]) for i in unions)})")
+        self.lines[number] = line
+        self.operations += 1
 
     def broken_construction(self) -> None:
         kind = self.c.choice(("OrientationCoord", "PoseCoord", *KINDS))
@@ -560,6 +766,13 @@ class LiteralProgram(Builder):
         return Program(self.name, source, lines, self.results, self.operations, literal=True)
 
 
+def _form_slots(row: oracle.Row) -> set[int]:
+    """The slots of the argument in which ``row``'s forms differ."""
+    forms = oracle.form_rows(row)
+    patterns = [form.args[0][1].letters for form in forms]
+    return {i for i in range(len(patterns[0])) if len({p[i] for p in patterns}) > 1}
+
+
 def _stored_sees_every_constraint(row: oracle.Row) -> bool:
     """Whether a stored bound method of ``row`` is checked for every constraint.
 
@@ -573,8 +786,9 @@ def _stored_sees_every_constraint(row: oracle.Row) -> bool:
     return all("self" in (given[0], expected[0]) for given, expected in oracle.constraints(row))
 
 
-def helper_name(row: oracle.Row, nested: bool = False) -> str:
-    return f"helper_{'nested_' if nested else ''}{row.owner}_{row.name}"
+def helper_name(row: oracle.Row, nested: bool = False, asynchronous: bool = False) -> str:
+    prefix = "async_" if asynchronous else ""
+    return f"{prefix}helper_{'nested_' if nested else ''}{row.owner}_{row.name}"
 
 
 def literal_program(name: str, chooser: Chooser, steps: int = 12) -> Program:
@@ -584,6 +798,8 @@ def literal_program(name: str, chooser: Chooser, steps: int = 12) -> Program:
             builder.broken_construction()
         elif chooser.chance(10):
             frames.statement(builder)
+        elif chooser.chance(6):
+            builder.union_forms()
         else:
             builder.operation()
     return builder.finish()
@@ -627,6 +843,9 @@ class RoleProgram(LiteralProgram):
     def annotation(self, kind: str, names: Names) -> str:
         return expect.role_type(super().annotation(kind, names), self.roled, None)
 
+    def reveal_text(self, kind: str, names: Names) -> str:
+        return expect.role_type(super().reveal_text(kind, names), self.roled, self.name)
+
     def call(
         self,
         row: oracle.Row,
@@ -640,8 +859,8 @@ class RoleProgram(LiteralProgram):
         super().call(row, refs, line, names, shape)
         if not line.loose and not any(m.code == "geo-kind" for m in line.static):
             # (a stored bound method is mypy's own check: a role is not a literal there)
-            if shape in ("helper", "nested"):
-                function = helper_name(row, shape == "nested")
+            if shape in ("helper", "nested", "async"):
+                function = helper_name(row, shape == "nested", shape == "async")
                 line.static = expect.static_messages(line.static, self.roled)
                 line.notes = (
                     []

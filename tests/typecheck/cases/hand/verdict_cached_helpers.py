@@ -20,7 +20,7 @@ def link(child: Child, parent: Parent) -> PositionCoord[Child, Child, Parent, Pa
     return PositionCoord(child, child, parent, parent, parent, P)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.lru_cache(maxsize=None)  # noqa: UP033 (the form under test)
 def bounded(child: Child, parent: Parent) -> PositionCoord[Child, Child, Parent, Parent, Parent]:
     return PositionCoord(child, child, parent, parent, parent, P)
 
