@@ -57,6 +57,7 @@ __all__ = [
     "format_missing_arguments",
     "format_name_error",
     "format_unchecked",
+    "format_unchecked_again",
     "format_violation",
     "one_of",
     "operations_of",
@@ -1367,6 +1368,9 @@ UNCHECKED: Final = (
     "{got} is not a literal name (the runtime checks it)"
 )
 UNCHECKED_ELEMENTS: Final = "{operation}: cannot check the names in argument {name!r}: {why}"
+#: A geo-unchecked report of a second or later call on one line (mypy drops a message
+#: repeated on a line): the report, and which call it is.
+UNCHECKED_AGAIN: Final = "{message} (the {nth} such call on this line)"
 UNREAD_ELEMENTS: Final = (
     "{got} is not a list, tuple, set or mapping (neither mypy nor the runtime reads its elements)"
 )
@@ -1696,6 +1700,12 @@ def format_call_unchecked(function: str, given: CallRef, expected: CallRef, got:
     )
 
 
+def format_unchecked_again(message: str, nth: int) -> str:
+    """The report ``message`` of the ``nth`` call (2 and more) on a line that reports it."""
+    suffix = "th" if 10 <= nth % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(nth % 10, "th")
+    return UNCHECKED_AGAIN.format(message=message, nth=f"{nth}{suffix}")
+
+
 def format_elements_unchecked(function: str, name: str | None, got: str | None) -> str:
     """The opt-in note that the relations in an argument cannot be read: ``got`` names
     what it is (a generator); None for a display with a splat (``[a, *rest]``)."""
@@ -1734,6 +1744,7 @@ def _table_hash() -> str:
         FORM_ERROR,
         UNCHECKED,
         UNCHECKED_ELEMENTS,
+        UNCHECKED_AGAIN,
         UNREAD_ELEMENTS,
         SPLAT_ELEMENTS,
         *MISSING_ARGUMENTS.values(),

@@ -7,7 +7,7 @@ from typing import Final
 from mypy.errorcodes import ErrorCode
 from mypy.nodes import Context
 
-from geotypes.rules import CODES
+from geotypes.rules import CODES, format_unchecked_again
 
 #: Each code of ``geotypes.rules.CODES`` as a mypy ErrorCode, by name.
 ERROR_CODES: Final[dict[str, ErrorCode]] = {
@@ -29,11 +29,6 @@ UNCHECKED: Final = ERROR_CODES["geo-unchecked"]
 _UNCHECKED_CALLS: dict[str, tuple[object, dict[tuple[int, str], list[tuple[int, ...]]]]] = {}
 
 
-def _ordinal(n: int) -> str:
-    suffix = "th" if 10 <= n % 100 <= 20 else {1: "st", 2: "nd", 3: "rd"}.get(n % 10, "th")
-    return f"{n}{suffix}"
-
-
 def distinct_unchecked(api: object, message: str, at: Context, call: Context) -> str:
     """``message`` as reported at ``at`` for the call ``call``: the same text for the
     first call on the line, naming the call for the others (see above)."""
@@ -49,4 +44,4 @@ def distinct_unchecked(api: object, message: str, at: Context, call: Context) ->
     if span not in calls:
         calls.append(span)
     nth = calls.index(span) + 1
-    return message if nth == 1 else f"{message} (the {_ordinal(nth)} such call on this line)"
+    return message if nth == 1 else format_unchecked_again(message, nth)
