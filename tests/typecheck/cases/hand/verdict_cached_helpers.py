@@ -30,7 +30,7 @@ def bare(child: Child, parent: Parent) -> PositionCoord[Child, Child, Parent, Pa
     return PositionCoord(child, child, parent, parent, parent, P)
 
 
-def cached_helpers_keep_their_names() -> None:
+def correct_cached_helpers_keep_their_names() -> None:
     # N: Revealed type is "geotypes.PositionCoord[Literal['a'], Literal['a'], Literal['b'], Literal['b'], Literal['b']]"
     reveal_type(link("a", "b"))
     # N: Revealed type is "geotypes.PositionCoord[Literal['a'], Literal['a'], Literal['b'], Literal['b'], Literal['b']]"
@@ -40,7 +40,7 @@ def cached_helpers_keep_their_names() -> None:
     link("a", "b").compose(bounded("b", "b"))  # correct: no error
 
 
-def wrong_chains_of_cached_helpers() -> None:
+def broken_chains_of_cached_helpers() -> None:
     # E[geo-point]: PositionCoord.compose: the point of the argument must equal the reference point of the subject (expected "b", given "c")
     # E[geo-body]: PositionCoord.compose: the body of the argument must equal the reference body of the subject (expected "b", given "c")
     # E[geo-coord-frame]: PositionCoord.compose: the coordinate frame of the argument must equal the coordinate frame of the subject (expected "b", given "d")

@@ -30,7 +30,7 @@ def at(child: C) -> PositionCoord[C, C, Literal["base"], Literal["base"], Litera
     return PositionCoord(child, child, "base", "base", "base", P)
 
 
-def stored_results_keep_the_union() -> None:
+def broken_stored_results_keep_the_union() -> None:
     for link in LINKS:
         pose = robot.pose(link, BASE, Q)
         # N: Revealed type is "geotypes.PoseCoord[Literal['base'] | Literal['tcp'], Literal['base'] | Literal['tcp'], Literal['base'] | Literal['tcp'], Literal['base'], Literal['base'], Literal['base'], Literal['base']]"
