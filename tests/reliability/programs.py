@@ -681,6 +681,7 @@ class LiteralProgram(Builder):
         slots = oracle.SLOTS[kind]
         members: list[tuple[str, ...]] = []
         choices: list[list[str]] = []
+        wrong = ["z"] if self.c.chance(40) else []  # a name no form wants, or only theirs
         for index in range(len(slots)):
             wanted = []
             for form in forms:
@@ -688,8 +689,8 @@ class LiteralProgram(Builder):
                 if letter not in bound:
                     bound[letter] = self.c.choice(POOLS[expect.slot_category(kind, index)])
                 wanted.append(bound[letter])
-            # a slot the forms differ in: a union of their names and a wrong one ("z")
-            choices.append(sorted({*wanted, "z"}) if index in _form_slots(row) else wanted[:1])
+            # a slot the forms differ in: a union of their names (and maybe a wrong one)
+            choices.append(sorted({*wanted, *wrong}) if index in _form_slots(row) else wanted[:1])
             members.append(tuple(sorted({self.c.choice(choices[-1]) for _ in range(2)})))
         if all(len(m) == 1 for m in members):  # at least one union
             index = min(_form_slots(row))
