@@ -41,14 +41,17 @@ from mypy.nodes import (
     ARG_STAR,
     ARG_STAR2,
     FUNC_NO_INFO,
+    CallExpr,
     Context,
     Decorator,
     Expression,
     FuncDef,
     FuncItem,
     OverloadedFuncDef,
+    RefExpr,
     SymbolNode,
     TypeInfo,
+    Var,
 )
 from mypy.options import Options
 from mypy.plugin import (
@@ -89,9 +92,17 @@ from geotypes.rules import (
     quote,
 )
 from geotypes_mypy._arguments import star2_item, star_item
-from geotypes_mypy._codes import ERROR_CODES, UNCHECKED
+from geotypes_mypy._codes import ERROR_CODES, UNCHECKED, distinct_unchecked
 from geotypes_mypy._holders import SPLAT, Holder, Relations, elements, held_types
-from geotypes_mypy._names import Names, Role, literal_of, names_of, unknown_name, unknown_side
+from geotypes_mypy._names import (
+    Names,
+    Role,
+    kept_literals,
+    literal_of,
+    names_of,
+    unknown_name,
+    unknown_side,
+)
 from geotypes_mypy._operations import PACKAGE
 from geotypes_mypy._typevars import is_name, names_differ, unknown, variable_of
 
@@ -181,6 +192,27 @@ def declared_signature(node: SymbolNode | None) -> CallableType | Overloaded | N
     return None
 
 
+#: A call of a function under ``functools.cache`` is a call of the cache's wrapper.
+CACHE_CALL = "functools._lru_cache_wrapper.__call__"
+_CACHES = frozenset({"functools.cache", "functools.lru_cache"})
+
+
+def cached_function(context: Context) -> Decorator | None:
+    """The function a call of a cache's wrapper calls, if ``@functools.cache`` (or
+    ``@functools.lru_cache``, ``@functools.lru_cache(...)``) is its only decorator and
+    it is no method: the wrapper's call has the function's own signature."""
+    callee = context.callee if isinstance(context, CallExpr) else None
+    node = callee.node if isinstance(callee, RefExpr) else None
+    if not isinstance(node, Decorator) or len(node.decorators) != 1:
+        return None
+    if node.func.info is not FUNC_NO_INFO:
+        return None
+    decorator = node.decorators[0]
+    if isinstance(decorator, CallExpr):
+        decorator = decorator.callee
+    return node if isinstance(decorator, RefExpr) and decorator.fullname in _CACHES else None
+
+
 def label_of(node: SymbolNode | None, fullname: str) -> str:
     """The function as messages name it: ``publish``, ``Arm.attach``, ``Arm.__init__``
     for a constructor (its ``__qualname__``, as ``@geotypes.checked`` names it)."""
@@ -258,15 +290,59 @@ def _loosen_relations(typ: Type, loose: Type) -> Type:
     return typ
 
 
+def class_name_variables(info: TypeInfo) -> frozenset[TypeVarId]:
+    """The type variables of a user's generic class that stand for names: those in a
+    relation slot of one of its methods' signatures or attributes' types (the class's
+    own body; ``Arm(Generic[B])`` with ``pose_of(self, p: PositionCoord[C, C, B, B, B])``)."""
+    if not info.defn.type_vars:
+        return frozenset()
+    own = {v.id for v in info.defn.type_vars if isinstance(v, TypeVarType)}
+    found: set[TypeVarId] = set()
+    for symbol in info.names.values():
+        node = symbol.node
+        if isinstance(node, Decorator):
+            node = node.func
+        types: list[Type] = []
+        if isinstance(node, (FuncDef, OverloadedFuncDef)) and node.type is not None:
+            for item in node.type.items if isinstance(node.type, Overloaded) else [node.type]:
+                if isinstance(item, CallableType):
+                    types += [*item.arg_types, returned(item.ret_type)]
+        elif isinstance(node, Var) and node.type is not None:
+            types.append(node.type)
+        for typ in types:
+            for relation in _relation_items(typ):
+                related = relation_of(relation)
+                assert related is not None
+                for arg in related[1].args:
+                    variable = get_proper_type(arg)
+                    if isinstance(variable, TypeVarType) and variable.id in own:
+                        found.add(variable.id)
+    return frozenset(found)
+
+
+def _constructed_class_variables(signature: CallableType) -> frozenset[TypeVarId]:
+    """A user's generic class called to build an instance: its name type variables."""
+    if not signature.is_type_obj():
+        return frozenset()
+    info = signature.type_object()
+    if info.module_name == PACKAGE or info.module_name.startswith(f"{PACKAGE}."):
+        return frozenset()
+    return class_name_variables(info)
+
+
 def _name_variables(signature: CallableType) -> dict[TypeVarId, TypeVarType]:
     """The signature's own type variables that stand for names (in a relation slot, or
-    a container's relation slot); constrained ones only to literal names."""
+    a container's relation slot; for a class's constructor, those its methods and
+    attributes use as names); constrained ones only to literal names."""
     candidates = {
         v.id: v
         for v in signature.variables
         if isinstance(v, TypeVarType) and all(_literal_constraint(c) for c in v.values)
     }
     found: dict[TypeVarId, TypeVarType] = {}
+    for variable_id in _constructed_class_variables(signature):
+        if variable_id in candidates:
+            found[variable_id] = candidates[variable_id]
     for typ in (*signature.arg_types, returned(signature.ret_type)):
         for item in _relation_items(typ):
             related = relation_of(item)
@@ -446,6 +522,7 @@ class _Call:
     def unchecked(self, message: str, at: Context) -> None:
         if message not in self.reported and not self.quiet:
             self.reported.add(message)
+            message = distinct_unchecked(self.ctx.api, message, at, self.ctx.context)
             self.ctx.api.fail(message, at, code=UNCHECKED)
 
     def union_note(self, given: Names, expected: Names, at: Context) -> None:
@@ -766,11 +843,12 @@ def _note(ctx: FunctionContext | MethodContext, message: str, context: Context) 
 def _result_name(names: Names) -> Type:
     """The type a name variable takes in the result: its argument's, but a plain ``str``
     is an unknown name (``Any``), as in a constructor's result, so that the result is
-    accepted where literal names are annotated (a return, an assignment)."""
+    accepted where literal names are annotated (a return, an assignment); a union of
+    inferred literals (a loop over ``Final`` names) stays literal when stored."""
     proper = get_proper_type(names.type)
     if isinstance(proper, Instance) and proper.type.fullname == "builtins.str":
         return unknown_name()
-    return names.type
+    return kept_literals(names.type) if names.atoms() is not None else names.type
 
 
 def unbound_result(plan: Plan, ctx: FunctionContext | MethodContext) -> Type:
@@ -852,7 +930,9 @@ class UserFunctions:
             return cached[1]
         label = None
         items = signature.items if isinstance(signature, Overloaded) else [signature]
-        if any(item is not None and mentions_relations(item) for item in items):
+        if any(item is not None and mentions_relations(item) for item in items) or (
+            isinstance(symbol, TypeInfo) and signature is not None and class_name_variables(symbol)
+        ):
             label = label_of(symbol, fullname)
         self.decisions[fullname] = (signature, label)
         return label
@@ -873,6 +953,8 @@ class UserFunctions:
     def signature_hook(
         self, fullname: str
     ) -> Callable[[FunctionSigContext | MethodSigContext], CallableType] | None:
+        if fullname == CACHE_CALL:
+            return self.guard(self._cached_signature, _default_signature, "a cached function")
         label = self.label(fullname)
         if label is None:
             return None
@@ -930,9 +1012,43 @@ class UserFunctions:
                 current = item
         return plans, others, current
 
+    def _cached(self, context: Context) -> tuple[str, CallableType] | None:
+        """The label and declared signature of the cached function a call calls, if it
+        mentions relations."""
+        node = cached_function(context)
+        signature = declared_signature(node)
+        if node is None or not isinstance(signature, CallableType):
+            return None
+        if not mentions_relations(signature):
+            return None
+        return label_of(node, node.fullname), signature
+
+    def _cached_signature(self, ctx: FunctionSigContext | MethodSigContext) -> CallableType:
+        """A cached function's call: the function's own signature, loosened as its call."""
+        cached = self._cached(ctx.context)
+        if cached is None:
+            return ctx.default_signature
+        label, signature = cached
+        hook = self.signature_hooks.get(label)
+        if hook is None:
+            hook = self.signature_hooks[label] = self._signature_hook(label)
+        return hook(ctx._replace(default_signature=signature))
+
+    def _cached_result(self, ctx: FunctionContext | MethodContext) -> Type:
+        cached = self._cached(ctx.context)
+        if cached is None:
+            return ctx.default_return_type
+        label = cached[0]
+        hook = self.result_hooks.get(label)
+        if hook is None:
+            hook = self.result_hooks[label] = self._result_hook(label)
+        return hook(ctx)
+
     def result_hook(
         self, fullname: str
     ) -> Callable[[FunctionContext | MethodContext], Type] | None:
+        if fullname == CACHE_CALL:
+            return self.guard(self._cached_result, _default_return, "a cached function")
         label = self.label(fullname)
         if label is None:
             return None
@@ -964,3 +1080,7 @@ class UserFunctions:
 
 def _default_signature(ctx: FunctionSigContext | MethodSigContext) -> CallableType:
     return ctx.default_signature
+
+
+def _default_return(ctx: FunctionContext | MethodContext) -> Type:
+    return ctx.default_return_type
