@@ -9,17 +9,18 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def _quick_start_output() -> set[str]:
+def _quick_start_output() -> list[str]:
     """The lines the README shows for its first quick-start command."""
     text = (ROOT / "README.md").read_text()
     section = text[text.index("## Quick start") :]
     blocks = section.split("```console\n")
     shown = blocks[2].split("```")[0]  # the block after the first command
-    return {line for line in shown.splitlines() if line.strip()}
+    return [line for line in shown.splitlines() if line.strip()]
 
 
 def test_readme_shows_what_mypy_prints(tmp_path: Path) -> None:
-    """The quick start's mypy run prints exactly the lines the README shows."""
+    """The quick start's mypy run prints the lines the README shows (a selection, then
+    the summary line, equal), and rejects exactly the ``*_mistake.py`` examples."""
     import subprocess
     import sys
 
@@ -32,18 +33,33 @@ def test_readme_shows_what_mypy_prints(tmp_path: Path) -> None:
         check=False,
     )
     assert done.returncode == 1, done.stdout + done.stderr
-    assert set(done.stdout.splitlines()) == _quick_start_output(), done.stdout
+    printed = done.stdout.splitlines()
+    *selection, summary = _quick_start_output()
+    assert summary == printed[-1], done.stdout
+    assert [line for line in selection if line not in printed] == [], done.stdout
+    rejected = {line.split(":")[0] for line in printed[:-1] if ": error: " in line}
+    mistakes = {f"examples/{path.name}" for path in (ROOT / "examples").glob("*_mistake.py")}
+    assert rejected == mistakes, done.stdout
+    assert f"in {len(mistakes)} files" in summary
 
 
-#: The documents whose Python snippets are type-checked with the plugin and run.
-DOCUMENTS = ("README.md", "docs/notes.md")
+#: The documents whose Python snippets are type-checked with the plugin and run
+#: (docs/time-guide.md's: tests/time/test_time_docs.py).
+DOCUMENTS = ("README.md", "docs/notes.md", "docs/accelerations-guide.md", "docs/roles.md")
+
+#: The line before a snippet that is an excerpt, not a program (it is neither checked
+#: nor run; the document says why beside it).
+EXCERPT = "<!-- an excerpt: not run -->"
 
 
 def _snippets(document: str) -> list[tuple[str, str, str | None]]:
     """(id, snippet, the console block shown right after it, if any) of a document."""
     text = (ROOT / document).read_text()
     found = []
-    for index, block in enumerate(text.split("```python\n")[1:]):
+    blocks = text.split("```python\n")
+    for index, block in enumerate(blocks[1:]):
+        if blocks[index].rstrip().endswith(EXCERPT):
+            continue
         snippet, after = block.split("```", 1)
         console = None
         rest = after.lstrip()
@@ -59,6 +75,8 @@ SNIPPETS = [item for document in DOCUMENTS for item in _snippets(document)]
 def test_the_documents_have_snippets() -> None:
     assert len(_snippets("README.md")) >= 5
     assert len(_snippets("docs/notes.md")) >= 3
+    assert len(_snippets("docs/accelerations-guide.md")) >= 1
+    assert len(_snippets("docs/roles.md")) >= 1
 
 
 @pytest.fixture(scope="module")
