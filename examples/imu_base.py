@@ -20,6 +20,7 @@ acceleration from it, and checks that they agree.
 """
 
 import numpy as np
+from numpy.typing import NDArray
 
 from geotypes import (
     AngularAccelerationCoord,
@@ -32,12 +33,12 @@ from geotypes import (
 )
 
 
-def rot_x(angle: float) -> np.ndarray:
+def rot_x(angle: float) -> NDArray[np.float64]:
     c, s = np.cos(angle), np.sin(angle)
     return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
 
 
-def rot_z(angle: float) -> np.ndarray:
+def rot_z(angle: float) -> NDArray[np.float64]:
     c, s = np.cos(angle), np.sin(angle)
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 

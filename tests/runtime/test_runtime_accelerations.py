@@ -18,6 +18,7 @@ hypothesis checks the composition and inversion laws on random numbers.
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Callable
 
 import numpy as np
@@ -388,6 +389,14 @@ def test_inverse_without_velocities_explains_the_coriolis_term() -> None:
         LinearAcceleration("e", "C", "D").inverse()
 
 
+#: Hints are notes (``add_note``), which Python 3.10 does not have: it shows none.
+NOTES = sys.version_info >= (3, 11)
+
+
+def notes(error: BaseException) -> list[str]:
+    return list(getattr(error, "__notes__", []))
+
+
 def test_a_spatial_acceleration_where_a_classical_one_is_expected_hints_at_classical() -> None:
     s = spatial("e", "C", "D")
     with pytest.raises(SemanticError) as error:
@@ -397,18 +406,20 @@ def test_a_spatial_acceleration_where_a_classical_one_is_expected_hints_at_class
         "LinearAccelerationCoord.compose: the argument 'other' must be a "
         "LinearAccelerationCoord, given SpatialAccelerationCoord"
     )
-    assert error.value.__notes__ == [
+    hints = [
         "hint: a SpatialAccelerationCoord is not a LinearAccelerationCoord: "
         "SpatialAccelerationCoord.classical(twist) gives one",
         "hint: SpatialAccelerationCoord.from_classical(linear, angular, twist) converts the "
         "other way round",
     ]
+    assert notes(error.value) == (hints if NOTES else [])
     with pytest.raises(SemanticError) as error:
         s.compose(lin_acc("e", "D", "E"), twist("e", "D", "E"), twist("e", "C", "D"))
-    assert error.value.__notes__[0] == (
+    hint = (
         "hint: a LinearAccelerationCoord is not a SpatialAccelerationCoord: "
         "SpatialAccelerationCoord.from_classical(linear, angular, twist) builds one from it"
     )
+    assert notes(error.value)[:1] == ([hint] if NOTES else [])
 
 
 def test_semantic_level_names_only() -> None:
