@@ -14,6 +14,7 @@ carries a fingerprint of both packages' sources and of the settings.
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import shutil
@@ -24,6 +25,7 @@ from pathlib import Path
 import pytest
 
 from tests.integration.tools import ROOT, SEED_MESSAGE, clean_env, mypy_config, run
+from tests.steps import Steps
 
 DIAGNOSTIC = re.compile(r"^[^:\s]+:\d+(?::\d+)?: (?:error|note): ")
 
@@ -106,9 +108,7 @@ def write(path: Path, text: str) -> None:
     os.utime(path, (later, later))
 
 
-@pytest.fixture
-def project(tmp_path: Path) -> Path:
-    directory = tmp_path / "project"
+def new_project(directory: Path) -> Path:
     directory.mkdir()
     mypy_config(directory)
     write(directory / "frames.py", FRAMES.format(reference="e1"))
@@ -116,43 +116,96 @@ def project(tmp_path: Path) -> Path:
     return directory
 
 
-@pytest.fixture
-def daemon(project: Path) -> Iterator[Daemon]:
-    running = Daemon(project, clean_env())
-    yield running
-    running.stop()
+# Each scenario below is a module-scoped series of steps (tests/steps.py), one test per
+# step: a cold mypy or daemon run takes seconds, and a scenario of three in one test
+# would print nothing for half a minute on a loaded 2-core machine.
+
+#: The dependency's edits, in order: each step writes frames.py, then asks both runners.
+EDITS = [("e1", []), ("e3", [BROKEN]), ("e1", [])]
 
 
-def test_daemon_follows_an_edit_of_a_dependency(project: Path, daemon: Daemon) -> None:
-    cache = project.parent / "mypy-cache"
-    steps = [("e1", []), ("e3", [BROKEN]), ("e1", [])]
-    for reference, expected in steps:
+@pytest.fixture(scope="module")
+def edits(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Steps[list[str]]]:
+    """After each edit of ``EDITS``, the daemon's diagnostics (step ``"<i> dmypy"``, which
+    writes frames.py), then a mypy run's with one cache (step ``"<i> mypy"``)."""
+    project = new_project(tmp_path_factory.mktemp("edits") / "project")
+    daemon, cache = Daemon(project, clean_env()), project.parent / "mypy-cache"
+    steps: Steps[list[str]] = Steps()
+
+    def edit(reference: str) -> list[str]:
         write(project / "frames.py", FRAMES.format(reference=reference))
-        from_daemon = diagnostics(daemon.run())
-        from_mypy = diagnostics(mypy(project, daemon.env, cache))
-        assert from_daemon == from_mypy, f"after frames.py names {reference}"
-        assert from_daemon == expected, f"after frames.py names {reference}"
+        return diagnostics(daemon.run())
+
+    for index, (reference, _) in enumerate(EDITS):
+        steps.add(f"{index} dmypy", functools.partial(edit, reference))
+        steps.add(f"{index} mypy", lambda: diagnostics(mypy(project, daemon.env, cache)))
+    try:
+        yield steps
+    finally:
+        daemon.stop()
 
 
-def test_daemon_restarts_when_the_settings_change(project: Path, daemon: Daemon) -> None:
-    assert diagnostics(daemon.run()) == []
-    mypy_config(project, geotypes='unchecked = "error"')
-    found = diagnostics(daemon.run())
+@pytest.mark.parametrize(
+    ("index", "runner", "expected"),
+    [
+        (i, runner, expected)
+        for i, (_, expected) in enumerate(EDITS)
+        for runner in ("dmypy", "mypy")
+    ],
+    ids=[f"{i}-{ref}-{runner}" for i, (ref, _) in enumerate(EDITS) for runner in ("dmypy", "mypy")],
+)
+def test_daemon_follows_an_edit_of_a_dependency(
+    edits: Steps[list[str]], index: int, runner: str, expected: list[str]
+) -> None:
+    """The daemon and a fresh mypy run say the same after each edit of frames.py."""
+    assert edits[f"{index} {runner}"] == expected, f"{runner} after edit {index} of frames.py"
+
+
+#: ``[tool.geotypes]`` bodies in order, and whether motion.py:11 is then reported.
+SETTINGS = [("", False), ('unchecked = "error"', True), ('unchecked = "ignore"', False)]
+
+
+@pytest.fixture(scope="module", params=["dmypy", "mypy"])
+def settings(
+    request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
+) -> Iterator[Steps[list[str]]]:
+    """The diagnostics of the daemon (or of mypy with one cache) after each change of
+    the settings of ``SETTINGS``: the daemon restarts, the cache is refreshed."""
+    runner = request.param
+    project = new_project(tmp_path_factory.mktemp(f"settings-{runner}") / "project")
+    daemon, cache = Daemon(project, clean_env()), project.parent / "mypy-cache"
+    steps: Steps[list[str]] = Steps()
+
+    def change(body: str) -> list[str]:
+        mypy_config(project, geotypes=body)
+        return diagnostics(daemon.run() if runner == "dmypy" else mypy(project, daemon.env, cache))
+
+    for index, (body, _) in enumerate(SETTINGS):
+        steps.add(str(index), functools.partial(change, body))
+    try:
+        yield steps
+    finally:
+        daemon.stop()
+
+
+@pytest.mark.parametrize(
+    ("index", "reported"),
+    [(index, reported) for index, (_, reported) in enumerate(SETTINGS)],
+    ids=[
+        f"{index}-{body.split()[-1] if body else 'default'}"
+        for index, (body, _) in enumerate(SETTINGS)
+    ],
+)
+def test_a_change_of_the_settings_is_noticed(
+    settings: Steps[list[str]], index: int, reported: bool
+) -> None:
+    found = settings[str(index)]
+    if not reported:
+        assert found == [], found
+        return
     assert len(found) == 1, found
     assert found[0].startswith(UNCHECKED_LINE), found
     assert found[0].endswith("[geo-unchecked]"), found
-    mypy_config(project, geotypes='unchecked = "ignore"')
-    assert diagnostics(daemon.run()) == []
-
-
-def test_mypy_cache_refreshes_when_the_settings_change(project: Path) -> None:
-    env, cache = clean_env(), project.parent / "mypy-cache"
-    assert diagnostics(mypy(project, env, cache)) == []
-    mypy_config(project, geotypes='unchecked = "error"')
-    found = diagnostics(mypy(project, env, cache))
-    assert [line.endswith("[geo-unchecked]") for line in found] == [True], found
-    mypy_config(project, geotypes='unchecked = "ignore"')
-    assert diagnostics(mypy(project, env, cache)) == []
 
 
 #: An edit of the rules table's violation template (the copy's, not the project's).
@@ -170,20 +223,42 @@ def packages_copy(destination: Path) -> Path:
     return rules
 
 
-@pytest.mark.parametrize("runner", ["dmypy", "mypy"])
-def test_an_edit_of_the_rules_table_is_noticed(project: Path, runner: str) -> None:
-    rules = packages_copy(project.parent / "packages")
-    env = clean_env(PYTHONPATH=str(project.parent / "packages"))
+@pytest.fixture(scope="module", params=["dmypy", "mypy"])
+def rules_edit(
+    request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
+) -> Iterator[Steps[list[str]]]:
+    """The diagnostics before and after an edit of the rules table's violation template,
+    on a copy of the packages put first on PYTHONPATH."""
+    runner = request.param
+    base = tmp_path_factory.mktemp(f"rules-{runner}")
+    project = new_project(base / "project")
+    rules = packages_copy(base / "packages")
+    env = clean_env(PYTHONPATH=str(base / "packages"))
     write(project / "frames.py", FRAMES.format(reference="e3"))
-    daemon = Daemon(project, env)
-    cache = project.parent / "mypy-cache"
+    daemon, cache = Daemon(project, env), base / "mypy-cache"
 
     def check() -> list[str]:
         return diagnostics(daemon.run() if runner == "dmypy" else mypy(project, env, cache))
 
-    try:
-        assert check() == [BROKEN]
+    def edit_then_check() -> list[str]:
         write(rules, rules.read_text(encoding="utf-8").replace(TEMPLATE, EDITED))
-        assert check() == [BROKEN.replace("must equal the", "must be the same as the")]
+        return check()
+
+    steps: Steps[list[str]] = Steps()
+    steps.add("before", check)
+    steps.add("after", edit_then_check)
+    try:
+        yield steps
     finally:
         daemon.stop()
+
+
+@pytest.mark.parametrize(
+    ("step", "expected"),
+    [("before", BROKEN), ("after", BROKEN.replace("must equal the", "must be the same as the"))],
+    ids=["before", "after"],
+)
+def test_an_edit_of_the_rules_table_is_noticed(
+    rules_edit: Steps[list[str]], step: str, expected: str
+) -> None:
+    assert rules_edit[step] == [expected]

@@ -29,6 +29,7 @@ from tests.reliability.programs import (
     numbers,
 )
 from tests.reliability.runner import Diagnostic, _static_disagreements, mypy_command, parse
+from tests.steps import Steps
 
 SEED = 7
 KINDS = ("PositionCoord", "OrientationCoord", "PoseCoord", "TwistCoord", "Position", "ForceCoord")
@@ -146,36 +147,60 @@ class Project:
                 )
 
 
-@pytest.fixture
-def generated(tmp_path: Path) -> Iterator[tuple[Project, str, list[Program]]]:
+@pytest.fixture(scope="module")
+def checks(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Steps[Result]]:
+    """The project checked every way, in order, one step per test (tests/steps.py): each
+    cold run takes seconds, and all of them in one test printed nothing for a minute."""
+    base = tmp_path_factory.mktemp("incremental")
     before, after, uses = project(SEED)
-    root = tmp_path / "project"
+    root = base / "project"
     root.mkdir()
     write(root / "rel_base.py", before)
     for use in uses:
         write(root / f"{use.name}.py", use.source)
-    handle = Project(root, ["rel_base.py", *(f"{use.name}.py" for use in uses)])
+    proj = Project(root, ["rel_base.py", *(f"{use.name}.py" for use in uses)])
+
+    def edit_then_mypy() -> Result:
+        write(proj.root / "rel_base.py", after)
+        return proj.mypy(base / "cache")
+
+    steps: Steps[Result] = Steps()
+    steps.add("cold", lambda: proj.mypy(base / "cache"))
+    steps.add("warm", lambda: proj.mypy(base / "cache"))
+    steps.add("daemon", proj.daemon)
+    steps.add("incremental after the edit", edit_then_mypy)
+    steps.add("cold after the edit", lambda: proj.mypy(base / "cache-after-edit"))
+    steps.add("daemon after the edit", proj.daemon)
     try:
-        yield handle, after, uses
+        yield steps
     finally:
-        handle.stop()
+        proj.stop()
 
 
-def test_cold_warm_edited_and_daemon_agree(
-    generated: tuple[Project, str, list[Program]], tmp_path: Path
-) -> None:
-    proj, after, uses = generated
-    cold = proj.mypy(tmp_path / "cache")
-    for use in uses:  # the cold verdict is the oracle's
+def test_cold_is_the_oracles_verdict(checks: Steps[Result]) -> None:
+    cold = checks["cold"]
+    for use in project(SEED)[2]:
         problems = _static_disagreements(use, cold.get(use.name, []))
         assert not problems, (use.name, problems)
     assert sum(map(len, cold.values())) > 0, "the project should have broken calls"
-    assert proj.mypy(tmp_path / "cache") == cold, "warm run differs from the cold run"
-    assert proj.daemon() == cold, "dmypy differs from mypy"
 
-    write(proj.root / "rel_base.py", after)
-    incremental = proj.mypy(tmp_path / "cache")
-    fresh = proj.mypy(tmp_path / "cache-after-edit")
+
+def test_warm_agrees_with_cold(checks: Steps[Result]) -> None:
+    assert checks["warm"] == checks["cold"], "warm run differs from the cold run"
+
+
+def test_daemon_agrees_with_mypy(checks: Steps[Result]) -> None:
+    assert checks["daemon"] == checks["cold"], "dmypy differs from mypy"
+
+
+def test_incremental_after_an_edit_agrees_with_cold(checks: Steps[Result]) -> None:
+    incremental = checks["incremental after the edit"]
+    fresh = checks["cold after the edit"]
     assert incremental == fresh, "incremental run after the edit differs from a cold run"
-    assert fresh != cold, "the edit of the dependency should change the diagnostics"
-    assert proj.daemon() == fresh, "dmypy after the edit differs from mypy"
+    assert fresh != checks["cold"], "the edit of the dependency should change the diagnostics"
+
+
+def test_daemon_after_an_edit_agrees_with_mypy(checks: Steps[Result]) -> None:
+    assert checks["daemon after the edit"] == checks["cold after the edit"], (
+        "dmypy after the edit differs from mypy"
+    )

@@ -28,10 +28,20 @@ def test_unbound_call_checks_the_subject_kind() -> None:
         PositionCoord.compose(3, force)  # type: ignore[geo-kind]
 
 
+#: One mypy cache for the module's runs: the stdlib, numpy and geotypes are checked
+#: once, not in every test (each cold run took seconds, the file's tests a minute).
+CACHE: list[Path] = []
+
+
+@pytest.fixture(autouse=True, scope="module")
+def _mypy_cache(tmp_path_factory: pytest.TempPathFactory) -> None:
+    CACHE[:] = [tmp_path_factory.mktemp("mypy-cache")]
+
+
 def _diagnostics(tmp_path: Path, source: str) -> list[tuple[int, str, str | None]]:
     path = tmp_path / "regression.py"
     path.write_text(source)
-    found, crash = run_mypy([path], tmp_path / "cache")
+    found, crash = run_mypy([path], CACHE[0])
     assert crash is None, crash
     return sorted((d.line, d.message, d.code) for d in found.get(path.resolve(), []))
 

@@ -38,31 +38,41 @@ def test_every_code_has_its_class_and_fields() -> None:
             assert hasattr(error, name), (code, name)
 
 
-def test_the_guide_snippets_check_and_run(tmp_path: Path) -> None:
-    text = GUIDE.read_text()
-    snippets = [block.split("```")[0] for block in text.split("```python\n")[1:]]
-    assert len(snippets) >= 2
-    for index, snippet in enumerate(snippets):
-        path = tmp_path / f"snippet_{index}.py"
-        path.write_text(snippet)
-        checked = subprocess.run(
-            [
-                sys.executable,
-                "-m",
-                "mypy",
-                "--config-file",
-                str(ROOT / "pyproject.toml"),
-                "--cache-dir",
-                str(tmp_path / "cache"),
-                str(path),
-            ],
-            capture_output=True,
-            text=True,
-            timeout=300,
-            check=False,
-        )
-        assert checked.returncode == 0, checked.stdout + checked.stderr
-        ran = subprocess.run(
-            [sys.executable, str(path)], capture_output=True, text=True, timeout=120, check=False
-        )
-        assert ran.returncode == 0, ran.stderr
+SNIPPETS = [block.split("```")[0] for block in GUIDE.read_text().split("```python\n")[1:]]
+
+
+def test_the_guide_has_snippets() -> None:
+    assert len(SNIPPETS) >= 2
+
+
+@pytest.fixture(scope="module")
+def mypy_cache(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("mypy-cache")
+
+
+@pytest.mark.parametrize("snippet", SNIPPETS, ids=[f"snippet-{i}" for i in range(len(SNIPPETS))])
+def test_the_guide_snippet_checks_and_runs(snippet: str, tmp_path: Path, mypy_cache: Path) -> None:
+    """One test per snippet (one cache): each is a mypy run, and progress shows."""
+    path = tmp_path / "snippet.py"
+    path.write_text(snippet)
+    checked = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "mypy",
+            "--config-file",
+            str(ROOT / "pyproject.toml"),
+            "--cache-dir",
+            str(mypy_cache),
+            str(path),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        check=False,
+    )
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+    ran = subprocess.run(
+        [sys.executable, str(path)], capture_output=True, text=True, timeout=120, check=False
+    )
+    assert ran.returncode == 0, ran.stderr
