@@ -44,14 +44,24 @@ def program(seed: int, index: int) -> Program:
     return literal_program(name, chooser)
 
 
-def run(programs: int, seed: int, workdir: Path, jobs: int = 2, batch: int = 250) -> Outcome:
-    """Generate ``programs`` programs, type-check them in batches, verify them all."""
-    generated = [program(seed, i) for i in range(programs)]
+def run(
+    programs: int,
+    seed: int,
+    workdir: Path,
+    jobs: int = 2,
+    batch: int = 250,
+    start: int = 0,
+    caches: Path | None = None,
+) -> Outcome:
+    """Generate programs ``start`` to ``start + programs - 1``, type-check them in
+    batches, verify them all. ``caches`` holds the lanes' mypy caches (default:
+    ``workdir``), so that successive runs over parts of a campaign share them."""
+    generated = [program(seed, i) for i in range(start, start + programs)]
     batches = [generated[i : i + batch] for i in range(0, len(generated), batch)]
     lanes = [batches[lane::jobs] for lane in range(jobs)]
 
     def lane_work(lane: int) -> list[tuple[dict[Path, Program], dict[Path, Any], Outcome]]:
-        cache = workdir / f"cache{lane}"
+        cache = (workdir if caches is None else caches) / f"cache{lane}"
         return [
             typecheck(chunk, workdir / f"lane{lane}_batch{k}", cache)
             for k, chunk in enumerate(lanes[lane])

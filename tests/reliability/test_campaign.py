@@ -30,11 +30,27 @@ def _report(outcome: Outcome) -> str:
     return f"{outcome.summary()}\n{findings}"
 
 
-def test_campaign(tmp_path: Path) -> None:
+#: Programs per test: the campaign runs as tests of this many programs each (one mypy
+#: run each, its cache shared by the module), so that pytest shows progress test by
+#: test rather than one silent minute (two parallel lanes each paid a cold cache).
+CHUNK = 50
+CHUNKS = [(start, min(CHUNK, PROGRAMS - start)) for start in range(0, PROGRAMS, CHUNK)]
+
+
+@pytest.fixture(scope="module")
+def caches(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The lanes' mypy caches, warm after the first part (the stdlib, numpy, geotypes)."""
+    return tmp_path_factory.mktemp("campaign-caches")
+
+
+@pytest.mark.parametrize(
+    ("start", "count"), CHUNKS, ids=[f"programs-{s}-{s + c - 1}" for s, c in CHUNKS]
+)
+def test_campaign(start: int, count: int, tmp_path: Path, caches: Path) -> None:
     """No crash, no geo-plugin report; static, runtime and oracle verdicts agree."""
-    outcome = campaign.run(PROGRAMS, SEED, tmp_path, jobs=2, batch=max(50, PROGRAMS // 2))
+    outcome = campaign.run(count, SEED, tmp_path, jobs=1, batch=count, start=start, caches=caches)
     print(outcome.summary())
-    assert outcome.programs == PROGRAMS
+    assert outcome.programs == count
     assert not outcome.crashes, _report(outcome)
     assert not outcome.disagreements, _report(outcome)
 
