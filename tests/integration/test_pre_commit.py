@@ -28,6 +28,7 @@ from tests.integration.tools import (
     mypy_config,
     run,
 )
+from tests.steps import Steps
 
 #: First commit: pre-commit builds the hook environment (pip install of geotypes).
 INSTALL_TIMEOUT = 900
@@ -74,41 +75,87 @@ def commit(repo: Path, env: dict[str, str], message: str) -> subprocess.Complete
     return run(["git", "commit", "-m", message], cwd=repo, timeout=INSTALL_TIMEOUT, env=env)
 
 
-def test_hook_refuses_the_seed_mistake_and_accepts_the_correct_file(tmp_path: Path) -> None:
+class Hook:
+    """A user's repository whose pre-commit configuration names this repository's hook."""
+
+    def __init__(self, base: Path) -> None:
+        self.env = git_env(base)
+        rev = snapshot_of_working_tree(base / "geotypes", self.env)
+        self.user = base / "user"
+        self.user.mkdir()
+        run(["git", "init", "-q"], cwd=self.user, timeout=60, env=self.env, check=True)
+        mypy_config(self.user)
+        (self.user / ".pre-commit-config.yaml").write_text(
+            "repos:\n"
+            f"  - repo: {base / 'geotypes'}\n"
+            f"    rev: {rev}\n"
+            "    hooks:\n"
+            "      - id: geotypes\n",
+            encoding="utf-8",
+        )
+
+    def install(self) -> subprocess.CompletedProcess[str]:
+        """``pre-commit install --install-hooks``: the hook's environment is built (a pip
+        install of geotypes), as a first commit would."""
+        return run(
+            [sys.executable, "-m", "pre_commit", "install", "--install-hooks"],
+            cwd=self.user,
+            timeout=INSTALL_TIMEOUT,
+            env=self.env,
+        )
+
+    def commit_file(self, source: Path, message: str) -> subprocess.CompletedProcess[str]:
+        (self.user / "motion.py").write_text(source.read_text(encoding="utf-8"), encoding="utf-8")
+        return commit(self.user, self.env, message)
+
+
+@pytest.fixture(scope="module")
+def hook(
+    tmp_path_factory: pytest.TempPathFactory,
+) -> tuple[Hook, Steps[subprocess.CompletedProcess[str]]]:
+    """The hook installed, then a commit of the seed's mistake, then of its correction:
+    one test per step (tests/steps.py), since each takes seconds."""
     module_available("pre_commit", "pre-commit")
+    user = Hook(tmp_path_factory.mktemp("pre-commit"))
+    steps: Steps[subprocess.CompletedProcess[str]] = Steps()
+    steps.add("install", user.install)
+    steps.add("mistake", lambda: user.commit_file(MISTAKE, "the seed's mistake"))
+    steps.add("correct", lambda: user.commit_file(CORRECT, "the seed, done right"))
+    return user, steps
+
+
+def test_hook_environment_installs(
+    hook: tuple[Hook, Steps[subprocess.CompletedProcess[str]]],
+) -> None:
     assert (ROOT / ".pre-commit-hooks.yaml").is_file()
-    env = git_env(tmp_path)
-    rev = snapshot_of_working_tree(tmp_path / "geotypes", env)
+    installed = hook[1]["install"]
+    assert installed.returncode == 0, installed.stdout + installed.stderr
 
-    user = tmp_path / "user"
-    user.mkdir()
-    run(["git", "init", "-q"], cwd=user, timeout=60, env=env, check=True)
-    mypy_config(user)
-    (user / ".pre-commit-config.yaml").write_text(
-        "repos:\n"
-        f"  - repo: {tmp_path / 'geotypes'}\n"
-        f"    rev: {rev}\n"
-        "    hooks:\n"
-        "      - id: geotypes\n",
-        encoding="utf-8",
-    )
-    run([sys.executable, "-m", "pre_commit", "install"], cwd=user, timeout=120, env=env, check=True)
 
-    (user / "motion.py").write_text(MISTAKE.read_text(encoding="utf-8"), encoding="utf-8")
-    refused = commit(user, env, "the seed's mistake")
+def test_hook_refuses_the_seed_mistake(
+    hook: tuple[Hook, Steps[subprocess.CompletedProcess[str]]],
+) -> None:
+    user, steps = hook
+    refused = steps["mistake"]
     output = refused.stdout + refused.stderr
     assert refused.returncode != 0, output
     assert f"motion.py:14: error: {SEED_MESSAGE}  [geo-point]" in output, output
     assert "Failed" in output, output
-    head = run(["git", "rev-parse", "--verify", "-q", "HEAD"], cwd=user, timeout=60, env=env)
+    head = run(
+        ["git", "rev-parse", "--verify", "-q", "HEAD"], cwd=user.user, timeout=60, env=user.env
+    )
     assert head.returncode != 0, "the mistaken commit was made"
 
-    (user / "motion.py").write_text(CORRECT.read_text(encoding="utf-8"), encoding="utf-8")
-    accepted = commit(user, env, "the seed, done right")
+
+def test_hook_accepts_the_correct_file(
+    hook: tuple[Hook, Steps[subprocess.CompletedProcess[str]]],
+) -> None:
+    user, steps = hook
+    accepted = steps["correct"]
     output = accepted.stdout + accepted.stderr
     assert accepted.returncode == 0, output
     assert "Passed" in output, output
-    log = run(["git", "log", "--format=%s"], cwd=user, timeout=60, env=env, check=True)
+    log = run(["git", "log", "--format=%s"], cwd=user.user, timeout=60, env=user.env, check=True)
     assert log.stdout.split("\n")[0] == "the seed, done right"
 
 
