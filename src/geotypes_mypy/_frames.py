@@ -134,10 +134,13 @@ def _fields(typ: Type, api: CheckerPluginInterface) -> Fields | None:
         )
     if not isinstance(proper, Instance):
         return None
-    frame = next((base for base in proper.type.mro if base.fullname == FRAME), None)
-    if frame is None:
-        return None
-    args = map_instance_to_supertype(proper, frame).args
+    if proper.type.fullname == FRAME:  # the common case: no mro walk, no mapping
+        args = proper.args
+    else:
+        frame = next((base for base in proper.type.mro if base.fullname == FRAME), None)
+        if frame is None:
+            return None
+        args = map_instance_to_supertype(proper, frame).args
     if len(args) != 2:
         return _error(), _error()
     name, body = (_slot_type(arg) or AnyType(TypeOfAny.special_form) for arg in args)

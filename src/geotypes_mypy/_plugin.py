@@ -272,7 +272,7 @@ class GeotypesPlugin(Plugin):
 
     def get_type_analyze_hook(self, fullname: str) -> Callable[[AnalyzeTypeContext], Type] | None:
         """A relation annotation: its ``str`` slots are unknown names (see _annotations)."""
-        if self._analyzing or fullname not in _RELATION_FULLNAMES:
+        if fullname not in _RELATION_FULLNAMES or self._analyzing:  # asked for every type
             return None
         return _guarded(
             functools.partial(analyzed, self._default_analysis),
@@ -440,6 +440,11 @@ class GeotypesPlugin(Plugin):
         self._analyzing = False  # inside mypy's own analysis of a relation annotation
         # [tool.geotypes] beside mypy's configuration (see _config); exits if invalid.
         self.settings = _config.load_or_exit(options.config_file)
+        self._config_data = {
+            "geotypes_rules": TABLE_HASH,
+            "geotypes_mypy": __version__,
+            "geotypes_settings": self.settings.as_data(),
+        }
         self.user_functions = UserFunctions(self, options, _guarded)
         self._operations: dict[str, Operation | None] = {}
         self._variables: dict[str, bool] = {}
@@ -464,12 +469,11 @@ class GeotypesPlugin(Plugin):
         return covariant_names
 
     def report_config_data(self, ctx: ReportConfigContext) -> Any:
-        """The table's fingerprint and the settings: editing either invalidates mypy's cache."""
-        return {
-            "geotypes_rules": TABLE_HASH,
-            "geotypes_mypy": __version__,
-            "geotypes_settings": self.settings.as_data(),
-        }
+        """The table's fingerprint and the settings: editing either invalidates mypy's cache.
+
+        mypy asks once per module (stubs included): the answer is built once, in ``__init__``.
+        """
+        return self._config_data
 
 
 def _constructor(relation: Relation) -> Callable[[FunctionContext | MethodContext], Type]:
