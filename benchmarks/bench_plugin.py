@@ -1,6 +1,6 @@
-"""How much the geotypes plugin adds to mypy's time: one large module, a project, the daemon.
+"""How much the geotypes plugin adds to mypy's time: modules, projects, small files, the daemon.
 
-Four workloads, each checked by mypy (strict) with and without the plugin, in
+Six workloads, each checked by mypy (strict) with and without the plugin, in
 the same run, alternately, from config files in a scratch directory (the
 project's configuration plays no part):
 
@@ -19,6 +19,16 @@ project's configuration plays no part):
   earlier modules, passing their results on.
 - **daemon**: the project under ``dmypy``: a first ``dmypy run``, then a
   one-line edit in a function body and ``dmypy run`` again, repeatedly.
+- **ports**: a package written the way the ports and examples are (40 modules by
+  default): ``Frame`` constants and frames whose names are roles read from a
+  configuration dict, a URDF robot typed by its generated names module
+  (``UrdfModel[Link]``), helpers generic over names taking frames, user functions
+  annotated with relation types (from ``FRAME_MAPPINGS``), ``RelationGraph``
+  built and queried by frames, loops over frames and links; cold, and a
+  ``dmypy run`` after a one-line edit.
+- **small**: four of the repository's examples, each checked alone, cold: the
+  plugin's fixed cost (its import, its hooks over the stdlib, numpy and scipy
+  stubs) weighs most there.
 
 Every call is semantically correct: the generators read each operation's
 constraints and result from the rules table, and the code is executed once
@@ -26,13 +36,16 @@ constraints and result from the rules table, and the code is executed once
 must report nothing; mypy without it loses the literal names of unannotated
 variables and so reports some return types (counted in the table).
 
-Cold runs are fresh processes with a fresh cache; ``cpu`` is the user + system
-time of the mypy process (robust to other load), ``wall`` the elapsed time. A
-daemon recheck is timed by the CPU the daemon process spends on it (from
+Cold runs are fresh processes with a fresh cache (Python's bytecode is cached
+in the scratch directory, as an installed package has it compiled by pip, even
+under ``PYTHONDONTWRITEBYTECODE``; an untimed first run of each variant
+writes it); ``cpu`` is the user + system time of the mypy process (robust to
+other load), ``wall`` the elapsed time. A daemon recheck is timed by the CPU the daemon process spends on it (from
 ``/proc``) and by the client's wall time. Ratios are of the medians; targets:
 at most 1.05 cold and 1.10 for a daemon recheck.
 
-    python benchmarks/bench_plugin.py                     # the table
+    python benchmarks/bench_plugin.py                     # the table (5 runs each)
+    python benchmarks/bench_plugin.py --quick             # 3 runs each (~10 min, quiet 2 cores)
     python benchmarks/bench_plugin.py --only project      # one workload
     python benchmarks/bench_plugin.py --profile 15 --only project   # the plugin's hot spots
 """
