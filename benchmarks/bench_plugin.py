@@ -40,8 +40,8 @@ Cold runs are fresh processes with a fresh cache (Python's bytecode is cached
 in the scratch directory, as an installed package has it compiled by pip, even
 under ``PYTHONDONTWRITEBYTECODE``; an untimed first run of each variant
 writes it); ``cpu`` is the user + system time of the mypy process (robust to
-other load), ``wall`` the elapsed time. A daemon recheck is timed by the CPU the daemon process spends on it (from
-``/proc``) and by the client's wall time. Ratios are of the medians; targets:
+other load), ``wall`` the elapsed time. A daemon recheck is timed by the CPU
+the daemon process spends on it (from ``/proc``) and by the client's wall time. Ratios are of the medians; targets:
 at most 1.05 cold and 1.10 for a daemon recheck.
 
     python benchmarks/bench_plugin.py                     # the table (5 runs each)
