@@ -41,8 +41,8 @@ in the scratch directory, as an installed package has it compiled by pip, even
 under ``PYTHONDONTWRITEBYTECODE``; an untimed first run of each variant
 writes it); ``cpu`` is the user + system time of the mypy process (robust to
 other load), ``wall`` the elapsed time. A daemon recheck is timed by the CPU
-the daemon process spends on it (from ``/proc``) and by the client's wall time. Ratios are of the medians; targets:
-at most 1.05 cold and 1.10 for a daemon recheck.
+the daemon process spends on it (from ``/proc``) and by the client's wall time.
+Ratios are of the medians; targets: at most 1.05, cold and for a daemon recheck.
 
     python benchmarks/bench_plugin.py                     # the table (5 runs each)
     python benchmarks/bench_plugin.py --quick             # 3 runs each (~10 min, quiet 2 cores)
