@@ -56,3 +56,34 @@ def test_mypy_reports_nothing_on_the_project(project: Path, plugin: bool) -> Non
         command, cwd=project.parent, capture_output=True, text=True, check=False, timeout=600
     )
     assert done.returncode == 0, done.stdout + done.stderr
+
+
+@pytest.fixture(scope="module")
+def ports(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    root = tmp_path_factory.mktemp("bench_ports")
+    files = bench_plugin.generate_ports(modules=2)
+    return bench_plugin._write_project(root, files, bench_plugin.PORTS)  # runs it
+
+
+def test_the_ports_have_what_the_benchmark_says(ports: Path) -> None:
+    text = (ports / "p01.py").read_text()
+    assert "PoseCoord.of(" in text  # frames
+    assert "graph.pose(" in text  # graph queries by frames
+    assert "for frame in (" in text  # a loop over frames
+    assert "for link in (" in text  # a loop over links
+    assert "pose_in(" in text  # helpers generic over names
+    assert "derived(graph" in text
+    assert "def locate_0(a_b: PoseCoord[" in text  # annotated user functions
+    assert "NewType" in (ports / "frames.py").read_text()  # roles from a config
+    assert text.count(bench_plugin.EDITED) == 4  # the daemon's edited line
+
+
+@pytest.mark.parametrize("plugin", [True, False])
+def test_mypy_accepts_the_ports(ports: Path, plugin: bool) -> None:
+    """With the plugin: nothing; without it: only the codes the timed runs switch off."""
+    scratch = bench_plugin.Scratch(ports.parent)
+    command = scratch.command(ports, plugin, ports.parent / f".cache-{plugin}")
+    done = subprocess.run(
+        command, cwd=ports.parent, capture_output=True, text=True, check=False, timeout=600
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
