@@ -968,6 +968,19 @@ enum { LAW_POSE_MIXED, LAW_POSE_SCREW, LAW_ORIENTATION, LAW_LINEAR, LAW_HOLD, LA
 
 /* The rotation vector of a rotation matrix, angle in [0, pi] (_conventions'
  * rotation_vector_from_matrix: Shepperd's quaternion, w >= 0, then 2 atan2). */
+/* out = A^T B for row-major 3x3 A and B (the relative rotation R0^T R1 of two samples). */
+static void
+transpose_times(const double *a, const double *b, double *out)
+{
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            double sum = a[i] * b[j];
+            for (int m = 1; m < 3; m++) sum += a[3 * m + i] * b[3 * m + j];
+            out[3 * i + j] = sum;
+        }
+    }
+}
+
 static void
 log_so3(const double *r, double *out)
 {
@@ -1068,13 +1081,7 @@ interpolate_pose(const double *x0, const double *x1, double s, int screw, double
         }
         d[i] = x1[4 * i + 3] - x0[4 * i + 3];
     }
-    for (int i = 0; i < 3; i++) { /* rel = R0^T R1 */
-        for (int j = 0; j < 3; j++) {
-            double sum = r0[i] * r1[j];
-            for (int m = 1; m < 3; m++) sum += r0[3 * m + i] * r1[3 * m + j];
-            rel[3 * i + j] = sum;
-        }
-    }
+    transpose_times(r0, r1, rel);
     log_so3(rel, phi);
     interpolate_rotation(r0, phi, s, r, coeff, m1, m2);
     if (screw) { /* rho = J^-1 R0^T (p1 - p0) (_series.log_se3) */
@@ -1208,13 +1215,7 @@ series_at(PyObject *module, PyObject *const *args, Py_ssize_t nargs)
             break;
         case LAW_ORIENTATION: {
             double rel[9], phi[3], coeff[3], m1[9], m2[9];
-            for (int i = 0; i < 3; i++) {
-                for (int j = 0; j < 3; j++) {
-                    double sum = x0[i] * x1[j];
-                    for (int m = 1; m < 3; m++) sum += x0[3 * m + i] * x1[3 * m + j];
-                    rel[3 * i + j] = sum;
-                }
-            }
+            transpose_times(x0, x1, rel);
             log_so3(rel, phi);
             interpolate_rotation(x0, phi, s, o, coeff, m1, m2);
             break;
