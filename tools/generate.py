@@ -31,6 +31,7 @@ STUB = STUB_DIR / "__init__.pyi"
 PY_TYPED = STUB_DIR / "py.typed"
 REFERENCE = ROOT / "docs" / "reference.md"
 TIME_GUIDE = ROOT / "docs" / "time-guide.md"
+README = ROOT / "README.md"
 
 #: Extra constructors (class methods taking names then arrays), per class.
 ALT_CONSTRUCTORS: dict[str, tuple[str, tuple[str, ...]]] = {
@@ -1063,7 +1064,7 @@ def time_codes_table() -> str:
     return table(("code", "TemporalRelationGraph refuses when", "fields"), rows)
 
 
-#: Generated sections of docs/time-guide.md (the README's "Time" section, to integrate).
+#: Generated sections of docs/time-guide.md and of the README's "Time" section.
 TIME_SECTIONS = {"time_codes": time_codes_table}
 
 
@@ -1112,6 +1113,11 @@ def outputs() -> list[Output]:
         Output(PY_TYPED, "partial\n"),
         Output(REFERENCE, render_readme(reference)),
         Output(TIME_GUIDE, render_readme(guide, TIME_SECTIONS)),
+        *(
+            [Output(README, render_readme(README.read_text(encoding="utf-8"), TIME_SECTIONS))]
+            if README.exists()
+            else []
+        ),
         *(
             [Output(FRAMES_DOC, render_frames_doc(FRAMES_DOC.read_text(encoding="utf-8")))]
             if FRAMES_DOC.exists()
