@@ -346,11 +346,12 @@ def read_temporal(
     frames: Iterable[str] | None = None,
     odometry: Iterable[str] = (),
     twists: Mapping[str, tuple[str, str]] | None = None,
+    imus: Mapping[str, tuple[str, str] | tuple[str, str, str]] | None = None,
     tf_topics: tuple[str, str] = ("/tf", "/tf_static"),
     window_ns: int | None = None,
     interpolation: str | None = None,
 ) -> TemporalRelationGraph:
-    """Every transform and velocity of a bag, as a temporal graph."""
+    """Every transform, velocity and IMU reading of a bag, as a temporal graph."""
 
 
 # sensor_msgs/Imu (REP 145) and geometry_msgs/AccelStamped (dynamics.md): ros/_imu.py
