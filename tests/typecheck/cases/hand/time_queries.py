@@ -74,3 +74,17 @@ def correct_frames() -> None:
     long = tg.pose("c", "c", "Camera", "m", "m", "Map", at=np.array([0, 10]))
     assert by_frames.relation == long.relation
     by_frames.relation.compose(tg.pose(world, Frame("b", "Base"), at=0).relation)
+    # latest_common, ready and explain take frames too, as every query does (time.md)
+    long_names = ("c", "c", "Camera", "m", "m", "Map")
+    assert tg.latest_common("pose", camera, world) == tg.latest_common("pose", *long_names)
+    assert tg.latest_common("pose", camera, world) == 10**9
+    assert tg.ready("pose", camera, world, at=5)
+    assert not tg.ready("pose", camera, world, at=2 * 10**9)
+    assert tg.explain("pose", camera, world, at=5) == tg.explain("pose", *long_names, at=5)
+    estimated = tg.explain(
+        "twist", camera, world, coord=world, at=5 * 10**8, estimate=Difference(10**6)
+    )
+    assert "finite difference" in estimated
+    assert estimated == tg.explain(
+        "twist", "c", "Camera", "Map", "m", at=5 * 10**8, estimate=Difference(10**6)
+    )
