@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 from rosbags.highlevel import AnyReader
 
-from geotypes import AnyPoseCoord, PoseCoord, SemanticError
+from geotypes import AnyPoseCoord, Frame, PoseCoord, SemanticError
 from geotypes.ros import message_classes, read_temporal, stamp_of, to_transform_stamped, write_bag
 
 msgs = message_classes()  # rosbags' ROS 2 Humble classes
@@ -77,7 +77,8 @@ with tempfile.TemporaryDirectory() as directory:
     )
 
     # --- the analysis: names enter once, typed; every image stamp in one query
-    tg = read_temporal(bag, frames=["map", "odom", "base_link", "camera"])
+    world, odom, camera_frame = Frame("map"), Frame("odom"), Frame("camera")
+    tg = read_temporal(bag, frames=[world, odom, Frame("base_link"), camera_frame])
     with AnyReader([bag]) as reader:
         connections = [c for c in reader.connections if c.topic == "/camera/image"]
         messages: list[Any] = [
@@ -85,10 +86,10 @@ with tempfile.TemporaryDirectory() as directory:
         ]
     stamps = np.array([stamp_of(m) for m in messages], dtype=np.int64)
 
-latest = tg.latest_common("pose", "camera", "camera", "camera", "map", "map", "map")
+latest = tg.latest_common("pose", camera_frame, world)
 assert latest is not None  # every series of the chain has data
 covered = stamps[stamps <= latest]
-camera = tg.pose("camera", "camera", "camera", "map", "map", "map", at=covered)
+camera = tg.pose(camera_frame, world, at=covered)  # Stamped[PoseCoord[Literal["camera"], ...]]
 positions = np.asarray(camera.relation.position())  # PositionCoord of camera w.r.t. map, in map
 print(f"{len(covered)} images; the camera in the map at the first three:")
 print(np.round(positions[:3], 4))
@@ -96,11 +97,11 @@ print("stamps used:", np.asarray(camera.stamp)[:3])
 
 # The same answer, one stamp at a time, from a snapshot of the whole graph at that stamp.
 one = int(covered[40])
-snapshot = tg.snapshot(at=one).pose("camera", "camera", "camera", "map", "map", "map")
+snapshot = tg.snapshot(at=one).pose(camera_frame, world)
 assert np.allclose(np.asarray(snapshot), np.asarray(camera.relation)[40])
-print(tg.explain("pose", "camera", "camera", "camera", "map", "map", "map", at=one).split('"""')[0])
+print(tg.explain("pose", camera_frame, world, at=one).split('"""')[0])
 
 try:
-    tg.pose("camera", "camera", "camera", "map", "map", "map", at=stamps)
+    tg.pose(camera_frame, world, at=stamps)
 except SemanticError as error:  # the last image is after the last odometry message
     print(f"{error.code}: {error}")

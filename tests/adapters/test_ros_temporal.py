@@ -13,6 +13,7 @@ from scipy.spatial.transform import Rotation, Slerp
 
 from geotypes import (
     AngularVelocityCoord,
+    Frame,
     OrientationCoord,
     PoseCoord,
     SemanticError,
@@ -111,6 +112,17 @@ def test_frames_the_caller_did_not_name_are_refused(tmp_path: Path) -> None:
         read_temporal(bag, frames=["odom", "base_link"])
     tg = read_temporal(bag, frames=["odom", "base_link", "laser"])
     assert len(tg) == 2
+
+
+def test_frames_may_be_the_callers_frame_objects(tmp_path: Path) -> None:
+    bag, _ = write(tmp_path)
+    odom, base, laser = Frame("odom"), Frame("base_link"), Frame("laser")
+    tg = read_temporal(bag, frames=[odom, base, laser])
+    assert tg.pose(laser, odom, at=10**8).stamp == 10**8
+    with pytest.raises(RosError, match="'laser'"):
+        read_temporal(bag, frames=[odom, base])
+    with pytest.raises(RosError, match=r"must be a tf frame .* given Frame"):
+        read_temporal(bag, frames=[odom, Frame("base_link", "Base"), laser])
 
 
 Imu = MSGS["sensor_msgs/msg/Imu"]

@@ -21,6 +21,7 @@ import numpy as np
 
 from geotypes import (
     AngularVelocityCoord,
+    Frame,
     OrientationCoord,
     SpecificForceCoord,
     TemporalRelationGraph,
@@ -29,7 +30,7 @@ from geotypes import (
 from geotypes.ros import _checks
 from geotypes.ros._bag import _batch, _messages, read_odometry, read_tf
 from geotypes.ros._imu import from_imu
-from geotypes.ros._messages import RosError, from_twist_stamped, stamp_of
+from geotypes.ros._messages import RosError, _name_of, from_twist_stamped, stamp_of
 
 __all__ = ["read_temporal"]
 
@@ -41,6 +42,13 @@ def _unique(relation: Any, stamps: Any) -> tuple[Any, Any]:
         return relation, stamps
     keep = np.append(np.diff(stamps) > 0, True)
     return relation[np.flatnonzero(keep)], stamps[keep]
+
+
+def _frame_name(frame: object) -> str:
+    name = _name_of("read_temporal", "each of frames", frame)
+    if name is None:
+        raise RosError("read_temporal: each of frames must be a Frame or a name, given None")
+    return name
 
 
 def _check_frames(path: str | Path, frames: set[str] | None, names: Iterable[str]) -> None:
@@ -94,7 +102,7 @@ _IMU_PARTS: tuple[tuple[str, type[Any], str, tuple[int, ...]], ...] = (
 def read_temporal(
     path: str | Path,
     *,
-    frames: Iterable[str] | None = None,
+    frames: Iterable[str | Frame[Any, Any]] | None = None,
     odometry: Iterable[str] = (),
     twists: Mapping[str, tuple[str, str]] | None = None,
     imus: Mapping[str, tuple[str, str] | tuple[str, str, str]] | None = None,
@@ -104,8 +112,9 @@ def read_temporal(
 ) -> TemporalRelationGraph:
     """Every transform, velocity and IMU reading of a bag, as a temporal graph.
 
-    ``frames``: the tf frames (or roles) the caller expects, each ``F`` being body
-    ``F`` with point and orientation frame ``F``; any other is refused (``RosError``).
+    ``frames``: the tf frames (``Frame``, or names: literals or roles) the caller
+    expects, each ``F`` being body ``F`` with point and orientation frame ``F``; any
+    other is refused (``RosError``), and so is a ``Frame`` on a body of another name.
     ``odometry``: ``nav_msgs/Odometry`` topics. ``twists``: ``geometry_msgs/TwistStamped``
     topics, each with the (body, ref_body) it is the twist of (at the origin of, and in,
     ``header.frame_id``). ``imus``: ``sensor_msgs/Imu`` topics, each with the (body,
@@ -117,7 +126,7 @@ def read_temporal(
     of the pose and orientation series (default ``"mixed"``, tf2's); velocities are
     linear, specific forces read at their own stamps (time.md).
     """
-    expected = None if frames is None else set(frames)
+    expected = None if frames is None else {_frame_name(f) for f in frames}
     graph = TemporalRelationGraph(window_ns=window_ns)
     record = read_tf(path, topics=tf_topics)
     dynamic_topic, static_topic = tf_topics

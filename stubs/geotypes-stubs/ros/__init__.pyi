@@ -343,7 +343,7 @@ def read_wrenches(
 def read_temporal(
     path: str | Path,
     *,
-    frames: Iterable[str] | None = None,
+    frames: Iterable[str | Frame[Any, Any]] | None = None,
     odometry: Iterable[str] = (),
     twists: Mapping[str, tuple[str, str]] | None = None,
     imus: Mapping[str, tuple[str, str] | tuple[str, str, str]] | None = None,
