@@ -163,7 +163,10 @@ def test_hostile_names_are_written_as_literals(tmp_path: Path, hostile: str) -> 
     compile(text, str(path), "exec")  # no SyntaxError
     module = _import(path)
     assert hostile == module.ROBOT
-    assert hostile in (module.__doc__ or "")
+    # the command names the file as typed, a character that is not printable escaped (so
+    # that no Python, 3.13 expanding a docstring's tabs, changes it)
+    shown = "".join(c if c.isprintable() else repr(c)[1:-1] for c in hostile)
+    assert f"names {shown}.urdf``" in (module.__doc__ or "")
     _check_exact(module, text, links, joints)
 
 

@@ -89,7 +89,7 @@ def names_module(model: UrdfModel[Any], *, command: str = "") -> str:
         )
     by_value = {value: constant for constant, value in constants.items() if value}
     movable = list(model.joint_names)
-    made = command or "python -m geotypes.urdf names"
+    made = _printable(command or "python -m geotypes.urdf names")
     prefixed = f" Links carry the prefix {model.prefix!r}." if model.prefix else ""
     doc = [
         f"Names of robot {model.name!r}: its links and joints, as ``Final`` literals.",
@@ -138,6 +138,13 @@ def _literal(text: str) -> str:
     if literal.startswith("'") and '"' not in text:
         literal = f'"{literal[1:-1]}"'
     return literal
+
+
+def _printable(text: str) -> str:
+    """``text`` with each character that is not printable escaped (a tab as ``\\t``): the
+    docstring shows what was typed, whatever Python does to whitespace in docstrings
+    (3.13 expands tabs and strips indentation)."""
+    return "".join(c if c.isprintable() else c.encode("unicode_escape").decode() for c in text)
 
 
 def _docstring(lines: list[str]) -> list[str]:
