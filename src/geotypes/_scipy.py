@@ -5,7 +5,8 @@ matrices: ``Rotation.as_matrix()`` is the matrix whose columns are the rotated
 frame's axes in the reference frame. Crossing over by the matrix leaves no
 quaternion order (scipy's ``as_quat()`` is xyzw) or Euler case (scipy's
 "xyz" is extrinsic, "XYZ" intrinsic) to get wrong. A Rotation holding N (or
-N x M) rotations gives a batch, and a batch gives one Rotation holding them all.
+N x M, scipy 1.17 and newer) rotations gives a batch, and a batch gives one Rotation
+holding them all.
 scipy is an optional extra: ``pip install 'geotypes-rigid[scipy]'``.
 """
 
@@ -48,8 +49,26 @@ def matrix_of_rotation(label: str, rotation: object) -> NDArray[np.float64]:
 
 
 def rotation_from_matrix(r: NDArray[np.float64]) -> Any:
-    """One scipy ``Rotation`` of the matrices (..., 3, 3)."""
-    return _rotation_class().from_matrix(r)
+    """One scipy ``Rotation`` of the matrices (..., 3, 3).
+
+    A batch of more than one axis needs scipy 1.17 or newer (N-D rotations; scipy 1.17
+    needs Python 3.11): older releases hold rotations along one axis only, and refuse
+    the matrices in words of their own, so the refusal here says what to do.
+    """
+    rotation_class = _rotation_class()
+    if r.ndim <= 3:
+        return rotation_class.from_matrix(r)
+    try:
+        return rotation_class.from_matrix(r)
+    except ValueError:
+        import scipy
+
+        raise ValueError(
+            f"a scipy Rotation of a batch of shape {r.shape[:-2]}: it has more than one "
+            f"batch axis, and scipy {scipy.__version__} holds rotations along one axis only "
+            f"(scipy 1.17 and newer hold more); flatten the batch to one axis first, e.g. "
+            f"by x[i] or by building it from np.asarray(x).reshape(-1, *np.shape(x)[-2:])"
+        ) from None
 
 
 def as_given(matrix: NDArray[np.float64]) -> NDArray[np.float64]:

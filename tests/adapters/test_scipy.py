@@ -35,8 +35,17 @@ def test_batches_of_one_and_two_axes() -> None:
     for i in range(12):
         np.testing.assert_allclose(np.asarray(batch[i]), rotations[i].as_matrix(), atol=1e-15)
     assert np.all(batch.as_scipy().approx_equal(rotations, atol=1e-14))
-    grid = Rotation.from_matrix(rotations.as_matrix().reshape(3, 4, 3, 3))
+    matrices = rotations.as_matrix().reshape(3, 4, 3, 3)
+    two_axes = OrientationCoord(*NAMES, matrices)
+    try:  # scipy 1.17 and newer (Python 3.11 and newer) hold N-D rotations
+        grid = Rotation.from_matrix(matrices)
+    except ValueError:  # older: a clear refusal saying what to do, not scipy's words
+        with pytest.raises(ValueError, match=r"shape \(3, 4\): it has more than one batch axis"):
+            two_axes.as_scipy()
+        assert two_axes[1].as_scipy().approx_equal(rotations[4:8], atol=1e-14).all()
+        return
     assert OrientationCoord.from_scipy(*NAMES, grid).batch_shape == (3, 4)
+    assert np.all(two_axes.as_scipy().approx_equal(grid, atol=1e-14))
 
 
 def test_pose_twins() -> None:
