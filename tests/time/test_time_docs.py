@@ -1,9 +1,8 @@
 """The time documentation says what the code does.
 
-docs/time.md is the contract, copied; every Python snippet of docs/time-guide.md (the
-README's "Time" section) passes mypy with the plugin and runs; each refusal code has its
-error class, and the fields the table lists.
-"""
+docs/time.md is the contract, copied (tests/test_design_copies.py compares it); every
+Python snippet of docs/time-guide.md (the README's "Time" section) passes mypy with the
+plugin and runs; each refusal code has its error class, and the fields the table lists."""
 
 from __future__ import annotations
 
@@ -17,14 +16,7 @@ from geotypes import rules
 from geotypes.graph import _time_errors
 
 ROOT = Path(__file__).resolve().parent.parent.parent
-CONTRACT = ROOT.parent / "shared" / "design" / "time.md"
 GUIDE = ROOT / "docs" / "time-guide.md"
-
-
-def test_contract_copy_is_current() -> None:
-    if not CONTRACT.exists():
-        pytest.skip("the shared design folder is not beside this checkout")
-    assert (ROOT / "docs" / "time.md").read_text() == CONTRACT.read_text()
 
 
 def test_every_code_has_its_class_and_fields() -> None:
