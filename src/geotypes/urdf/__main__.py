@@ -7,6 +7,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from geotypes._cli import run
 from geotypes.urdf._model import UrdfError
 from geotypes.urdf._names import names_module
 from geotypes.urdf._robot import load
@@ -49,4 +50,4 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run(main)
