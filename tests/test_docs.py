@@ -43,9 +43,14 @@ def test_readme_shows_what_mypy_prints(tmp_path: Path) -> None:
     assert f"in {len(mistakes)} files" in summary
 
 
-#: The documents whose Python snippets are type-checked with the plugin and run
-#: (docs/time-guide.md's: tests/time/test_time_docs.py).
-DOCUMENTS = ("README.md", "docs/notes.md", "docs/accelerations-guide.md", "docs/roles.md")
+#: The documents whose Python snippets are type-checked with the plugin and run.
+DOCUMENTS = (
+    "README.md",
+    "docs/notes.md",
+    "docs/accelerations-guide.md",
+    "docs/roles.md",
+    "docs/time-guide.md",
+)
 
 #: The line before a snippet that is an excerpt, not a program (it is neither checked
 #: nor run; the document says why beside it).
@@ -77,6 +82,7 @@ def test_the_documents_have_snippets() -> None:
     assert len(_snippets("docs/notes.md")) >= 3
     assert len(_snippets("docs/accelerations-guide.md")) >= 1
     assert len(_snippets("docs/roles.md")) >= 1
+    assert len(_snippets("docs/time-guide.md")) >= 2
 
 
 @pytest.fixture(scope="module")
