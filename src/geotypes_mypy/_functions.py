@@ -148,6 +148,19 @@ def _relation_items(typ: Type, depth: int = 1) -> Iterator[Instance]:
                     yield from _relation_items(element, depth - 1)
 
 
+def _slot_type_variables(typ: Type) -> Iterator[TypeVarType]:
+    """The type variables in a relation slot of a type (its relations as
+    ``_relation_items`` finds them)."""
+    for item in _relation_items(typ):
+        related = relation_of(item)
+        if related is None:  # _relation_items yields relations only
+            continue
+        for arg in related[1].args:
+            variable = get_proper_type(arg)
+            if isinstance(variable, TypeVarType):
+                yield variable
+
+
 def returned(ret_type: Type) -> Type:
     """What a call gives once awaited: an ``async def``'s declared result is
     ``Coroutine[Any, Any, R]``, whose R names the relations."""
@@ -310,13 +323,7 @@ def class_name_variables(info: TypeInfo) -> frozenset[TypeVarId]:
         elif isinstance(node, Var) and node.type is not None:
             types.append(node.type)
         for typ in types:
-            for relation in _relation_items(typ):
-                related = relation_of(relation)
-                assert related is not None
-                for arg in related[1].args:
-                    variable = get_proper_type(arg)
-                    if isinstance(variable, TypeVarType) and variable.id in own:
-                        found.add(variable.id)
+            found.update(v.id for v in _slot_type_variables(typ) if v.id in own)
     return frozenset(found)
 
 
@@ -344,13 +351,9 @@ def _name_variables(signature: CallableType) -> dict[TypeVarId, TypeVarType]:
         if variable_id in candidates:
             found[variable_id] = candidates[variable_id]
     for typ in (*signature.arg_types, returned(signature.ret_type)):
-        for item in _relation_items(typ):
-            related = relation_of(item)
-            assert related is not None
-            for arg in related[1].args:
-                variable = get_proper_type(arg)
-                if isinstance(variable, TypeVarType) and variable.id in candidates:
-                    found[variable.id] = candidates[variable.id]
+        for variable in _slot_type_variables(typ):
+            if variable.id in candidates:
+                found[variable.id] = candidates[variable.id]
     return found
 
 
