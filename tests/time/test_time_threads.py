@@ -48,6 +48,14 @@ def tiny_switch_interval() -> Iterator[None]:
         sys.setswitchinterval(before)
 
 
+def run_together(*threads: threading.Thread) -> None:
+    """Start the threads, then wait for each (two minutes at most)."""
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=120)
+
+
 def test_readers_while_a_writer_appends_adds_and_removes() -> None:
     tg = TemporalRelationGraph()
     tg.append(sample(0), 0)
@@ -94,12 +102,8 @@ def test_readers_while_a_writer_appends_adds_and_removes() -> None:
         except BaseException as error:
             failures.append(error)
 
-    threads = [threading.Thread(target=reader, args=(seed,)) for seed in range(3)]
-    threads.append(threading.Thread(target=writer))
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join(timeout=120)
+    readers = [threading.Thread(target=reader, args=(seed,)) for seed in range(3)]
+    run_together(*readers, threading.Thread(target=writer))
     assert not failures, failures
     assert set(contract_errors) <= {"geo-graph-unknown", "geo-graph-disconnected"}
     # no lost sample: every append is there, in order
@@ -115,11 +119,7 @@ def test_appends_from_several_threads_are_all_kept() -> None:
         for i in range(1 + offset, COUNT, 4):
             tg.append(sample(i), i * STEP)
 
-    threads = [threading.Thread(target=writer, args=(k,)) for k in range(4)]
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join(timeout=120)
+    run_together(*(threading.Thread(target=writer, args=(k,)) for k in range(4)))
     assert tg.window(("b", "b", "Base", "m", "m", "Map", "m")) == (0, (COUNT - 1) * STEP)
     t = np.arange(0, (COUNT - 1) * STEP, STEP // 3)
     assert np.allclose(
@@ -166,10 +166,6 @@ def test_an_append_carries_caches_that_readers_are_filling(
         except BaseException as error:
             failures.append(error)
 
-    threads = [threading.Thread(target=reader, args=(seed,)) for seed in range(3)]
-    threads.append(threading.Thread(target=writer))
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join(timeout=120)
+    readers = [threading.Thread(target=reader, args=(seed,)) for seed in range(3)]
+    run_together(*readers, threading.Thread(target=writer))
     assert not failures, failures
