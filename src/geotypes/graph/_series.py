@@ -162,14 +162,17 @@ class State:
             rows[key] = cached
         return cached
 
-    def affine(self, family: str, law: str, k: int) -> tuple[Array, float]:
+    def affine(
+        self, family: str, law: str, k: int, key: int | None = None
+    ) -> tuple[Array, float]:
         """(T, theta) of segment ``k``: X_k exp(s xi_k), flattened, is
         [1, s, alpha, beta, gamma] @ T (the terms of ``row`` in place), so one stamp costs
-        one small product. Cached by the segment's first stamp, as ``row``."""
+        one small product. Cached by the segment's first stamp ``key``, as ``row``."""
         rows: dict[int, tuple[Array, float]] = self.cache.setdefault(
             f"rows:affine:{family}:{law}", {}
         )
-        key = int(self.stamps[k])
+        if key is None:
+            key = int(self.stamps[k])
         found = rows.get(key)
         if found is None:
             row = np.asarray(self.row(family, law, k))
@@ -429,11 +432,37 @@ def law_code(family: str, law: str) -> int:
 
 def at_one(state: State, family: str, law: str, max_gap: int | None, t: int) -> Array | None:
     """The numbers of a series at one stamp, or None when it cannot answer there (the
-    caller builds the refusal with ``locate``): the pure-Python ``_accel.series_at``."""
-    where = locate(state.stamps, t, law, max_gap, True)
-    if isinstance(where, Problem):
+    caller builds the refusal with ``locate``): the pure-Python ``_accel.series_at``,
+    ``locate`` and ``interpolate`` of one stamp in one function (a query's hot path)."""
+    stamps = state.stamps
+    n = len(stamps)
+    k = int(stamps.searchsorted(t, "right")) - 1
+    if k < 0:  # empty, or before the first sample
         return None
-    return interpolate(state, family, law, where, True)
+    x = state.numbers
+    before: int = stamps.item(k)
+    if before == t:
+        sample: Array = x[k]
+        return sample
+    if k == n - 1:
+        if law == "hold" and max_gap is not None and t - before <= max_gap:
+            held: Array = x[k]
+            return held
+        return None
+    after: int = stamps.item(k + 1)
+    if law == "none" or (max_gap is not None and after - before > max_gap):
+        return None
+    if law == "hold":
+        kept: Array = x[k]
+        return kept
+    s = (t - before) / (after - before)
+    if law == "linear":
+        one: Array = x[k] + s * (x[k + 1] - x[k])
+        return one
+    terms, theta = state.affine(family, law, k, before)
+    alpha, beta, gamma = _coefficients_one(s, theta)
+    flat: Array = np.dot((1.0, s, alpha, beta, gamma), terms)
+    return flat.reshape((4, 4) if family == "Pose" else (3, 3))
 
 
 #: The initial capacity of a series' buffers.
