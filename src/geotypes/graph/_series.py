@@ -361,14 +361,7 @@ def interpolate(state: State, family: str, law: str, where: Located, scalar: boo
         if where.exact or law in ("hold", "none") or where.s == 0.0:
             sample: Array = x[k]
             return sample
-        s = where.s
-        if law == "linear":
-            one: Array = x[k] + s * (x[k + 1] - x[k])
-            return one
-        terms, theta = state.affine(family, law, k)
-        alpha, beta, gamma = _coefficients_one(s, theta)
-        flat: Array = np.dot((1.0, s, alpha, beta, gamma), terms)
-        return flat.reshape((4, 4) if family == "Pose" else (3, 3))
+        return _between(state, family, law, k, where.s)
     if law in ("hold", "none"):
         held: Array = x[k]
         return held
@@ -430,39 +423,37 @@ def law_code(family: str, law: str) -> int:
     return 2  # an orientation: "mixed" and "screw" are both R0 exp(s log(R0^T R1))
 
 
-def at_one(state: State, family: str, law: str, max_gap: int | None, t: int) -> Array | None:
-    """The numbers of a series at one stamp, or None when it cannot answer there (the
-    caller builds the refusal with ``locate``): the pure-Python ``_accel.series_at``,
-    ``locate`` and ``interpolate`` of one stamp in one function (a query's hot path)."""
-    stamps = state.stamps
-    n = len(stamps)
-    k = int(stamps.searchsorted(t, "right")) - 1
-    if k < 0:  # empty, or before the first sample
-        return None
+def _between(
+    state: State, family: str, law: str, k: int, s: float, key: int | None = None
+) -> Array:
+    """The numbers of a series at fraction ``s`` of segment ``k`` (0 < s < 1) by an
+    interpolating law ("linear", or a rotation's or pose's: the affine terms)."""
     x = state.numbers
-    before: int = stamps.item(k)
-    if before == t:
-        sample: Array = x[k]
-        return sample
-    if k == n - 1:
-        if law == "hold" and max_gap is not None and t - before <= max_gap:
-            held: Array = x[k]
-            return held
-        return None
-    after: int = stamps.item(k + 1)
-    if law == "none" or (max_gap is not None and after - before > max_gap):
-        return None
-    if law == "hold":
-        kept: Array = x[k]
-        return kept
-    s = (t - before) / (after - before)
     if law == "linear":
         one: Array = x[k] + s * (x[k + 1] - x[k])
         return one
-    terms, theta = state.affine(family, law, k, before)
+    terms, theta = state.affine(family, law, k, key)
     alpha, beta, gamma = _coefficients_one(s, theta)
     flat: Array = np.dot((1.0, s, alpha, beta, gamma), terms)
     return flat.reshape((4, 4) if family == "Pose" else (3, 3))
+
+
+def at_one(state: State, family: str, law: str, max_gap: int | None, t: int) -> Array | None:
+    """The numbers of a series at one stamp, or None when it cannot answer there (the
+    caller builds the refusal with ``locate``): the pure-Python ``_accel.series_at``.
+    A stamp strictly inside a segment that the law interpolates (a query's hot path) is
+    answered without ``locate``'s record; every other case is ``locate``'s."""
+    stamps = state.stamps
+    k = int(stamps.searchsorted(t, "right")) - 1
+    if 0 <= k < len(stamps) - 1 and law not in ("hold", "none"):
+        before: int = stamps.item(k)
+        after: int = stamps.item(k + 1)
+        if before != t and (max_gap is None or after - before <= max_gap):
+            return _between(state, family, law, k, (t - before) / (after - before), before)
+    where = locate(stamps, t, law, max_gap, True)
+    if isinstance(where, Problem):
+        return None
+    return interpolate(state, family, law, where, True)
 
 
 #: The initial capacity of a series' buffers.
