@@ -585,11 +585,16 @@ class RelationGraph:
     def plan(self, kind: str, *names: str, **named: str) -> Plan:
         """The derivation of a query (names-only steps); see ``explain`` for code."""
         coordinate = bool(self._index.coordinate)
+        return self._plan_of(kind, self._query_names(kind, names, named, coordinate))
+
+    def _query_names(
+        self, kind: str, names: tuple[Any, ...], named: Mapping[str, Any], coordinate: bool
+    ) -> tuple[str, ...]:
+        """The long names of a query given by long names or by frames (and ``coord=``),
+        the pinned slot filled for a coordinate query."""
         relation = _plan.query_kind(kind, coordinate)
         names, named = _frames.names_by_frames(kind, relation, names, named)  # frames: long
-        return self._plan_of(
-            kind, _pinned_names(kind, _names_of(kind, names, named, self), coordinate)
-        )
+        return _pinned_names(kind, _names_of(kind, names, named, self), coordinate)
 
     def derivable(self, kind: str, *names: str, **named: str) -> bool:
         """Whether the query can be derived (semantic graphs answer this too)."""

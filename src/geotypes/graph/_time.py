@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 from geotypes import rules
 from geotypes._relation import CoordRelation, Relation, _new, _set_names, _set_numbers
 from geotypes._relation import _accel as _accel_module
-from geotypes.graph import _frames, _plan
+from geotypes.graph import _plan
 from geotypes.graph._errors import (
     GraphDisconnectedError,
     GraphError,
@@ -1114,11 +1114,7 @@ class TemporalRelationGraph:
         self, kind: str, names: tuple[Any, ...], named: Mapping[str, Any]
     ) -> tuple[str, ...]:
         """The long names of a query given by long names or by frames (and ``coord=``)."""
-        from geotypes.graph._store import _names_of, _pinned_names
-
-        relation = _plan.query_kind(kind, True)
-        names, named = _frames.names_by_frames(kind, relation, names, named)
-        return _pinned_names(kind, _names_of(kind, names, named, self._graph), True)
+        return self._graph._query_names(kind, names, named, True)
 
     def explain(
         self,
