@@ -966,8 +966,6 @@ set_memo(PyObject *module, PyObject *enabled)
 
 enum { LAW_POSE_MIXED, LAW_POSE_SCREW, LAW_ORIENTATION, LAW_LINEAR, LAW_HOLD, LAW_NONE };
 
-/* The rotation vector of a rotation matrix, angle in [0, pi] (_conventions'
- * rotation_vector_from_matrix: Shepperd's quaternion, w >= 0, then 2 atan2). */
 /* out = A^T B for row-major 3x3 A and B (the relative rotation R0^T R1 of two samples). */
 static void
 transpose_times(const double *a, const double *b, double *out)
@@ -981,6 +979,8 @@ transpose_times(const double *a, const double *b, double *out)
     }
 }
 
+/* The rotation vector of a rotation matrix, angle in [0, pi] (_conventions'
+ * rotation_vector_from_matrix: Shepperd's quaternion, w >= 0, then 2 atan2). */
 static void
 log_so3(const double *r, double *out)
 {

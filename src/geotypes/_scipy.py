@@ -55,12 +55,11 @@ def rotation_from_matrix(r: NDArray[np.float64]) -> Any:
     needs Python 3.11): older releases hold rotations along one axis only, and refuse
     the matrices in words of their own, so the refusal here says what to do.
     """
-    rotation_class = _rotation_class()
-    if r.ndim <= 3:
-        return rotation_class.from_matrix(r)
     try:
-        return rotation_class.from_matrix(r)
+        return _rotation_class().from_matrix(r)
     except ValueError:
+        if r.ndim <= 3:  # one batch axis at most: scipy's own refusal stands
+            raise
         import scipy
 
         raise ValueError(
